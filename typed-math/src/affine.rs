@@ -1,0 +1,111 @@
+//! The algebra that separates points from vectors.
+//!
+//! A [`Linear`] type is a vector space: values add and scale. An [`Affine`]
+//! type is a space of positions: two positions differ by a `Linear`
+//! displacement, and a displacement moves a position, but positions neither
+//! add nor scale. Interpolation is an affine operation, so [`lerp`] and
+//! [`barycentric`] work on both without any escape hatch.
+
+/// A vector space over `f32`: displacements, directions of motion, colours in
+/// linear light, homogeneous clip coordinates.
+pub trait Linear: Copy {
+    /// The additive identity.
+    const ZERO: Self;
+    /// Vector addition.
+    fn add(self, other: Self) -> Self;
+    /// Multiplication by a scalar.
+    fn scale(self, s: f32) -> Self;
+    /// `self - other`, derived from addition and scaling.
+    #[inline(always)]
+    fn sub(self, other: Self) -> Self {
+        self.add(other.scale(-1.0))
+    }
+}
+
+/// A space of positions whose differences live in the [`Linear`] space
+/// `Diff`. Every `Linear` type is affine over itself.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` cannot be interpolated",
+    label = "not an affine or linear type",
+    note = "interpolation needs `Affine` (points, orientations) or `Linear` (vectors, linear colours); \
+            sRGB-encoded colours must be converted to linear space first"
+)]
+pub trait Affine: Copy {
+    /// The displacement between two values.
+    type Diff: Linear;
+    /// The displacement that takes `other` to `self` (`self - other`).
+    fn diff(self, other: Self) -> Self::Diff;
+    /// `self` moved by `d`.
+    fn offset(self, d: Self::Diff) -> Self;
+}
+
+impl<T: Linear> Affine for T {
+    type Diff = T;
+    #[inline(always)]
+    fn diff(self, other: Self) -> T {
+        Linear::sub(self, other)
+    }
+    #[inline(always)]
+    fn offset(self, d: T) -> T {
+        Linear::add(self, d)
+    }
+}
+
+/// Linear interpolation: `a` at `t = 0`, `b` at `t = 1`.
+///
+/// ```
+/// use typed_math::{lerp, Point3, World};
+/// let a = Point3::<World>::new(0.0, 0.0, 0.0);
+/// let b = Point3::<World>::new(2.0, 4.0, 0.0);
+/// assert_eq!(lerp(a, b, 0.5), Point3::new(1.0, 2.0, 0.0));
+/// ```
+#[inline(always)]
+pub fn lerp<T: Affine>(a: T, b: T, t: f32) -> T {
+    a.offset(b.diff(a).scale(t))
+}
+
+/// The point with barycentric coordinates `(1 - u - v, u, v)` in the triangle
+/// `a, b, c`. The weights sum to one by construction, so the result is always
+/// a valid affine combination.
+///
+/// ```
+/// use typed_math::{barycentric, Point2, Screen};
+/// let [a, b, c] = [(0.0, 0.0), (3.0, 0.0), (0.0, 3.0)].map(|(x, y)| Point2::<Screen>::new(x, y));
+/// assert_eq!(barycentric(a, b, c, 1.0 / 3.0, 1.0 / 3.0), Point2::new(1.0, 1.0));
+/// ```
+#[inline(always)]
+pub fn barycentric<T: Affine>(a: T, b: T, c: T, u: f32, v: f32) -> T {
+    a.offset(Linear::add(b.diff(a).scale(u), c.diff(a).scale(v)))
+}
+
+/// Largest deviation of the weight sum from one that [`affine_combination`]
+/// accepts.
+pub const AFFINE_WEIGHT_TOLERANCE: f32 = 1e-5;
+
+/// `Σ wᵢ·pᵢ` for weights that sum to one (within
+/// [`AFFINE_WEIGHT_TOLERANCE`]); `None` if the slices are empty, differ in
+/// length, or the weights do not sum to one.
+///
+/// ```
+/// use typed_math::{affine_combination, Point3, World};
+/// let p = [Point3::<World>::new(0.0, 0.0, 0.0), Point3::new(4.0, 0.0, 0.0)];
+/// assert_eq!(affine_combination(&p, &[0.75, 0.25]), Some(Point3::new(1.0, 0.0, 0.0)));
+/// assert_eq!(affine_combination(&p, &[1.0, 1.0]), None);
+/// ```
+pub fn affine_combination<T: Affine>(points: &[T], weights: &[f32]) -> Option<T> {
+    let (&first, rest) = points.split_first()?;
+    if points.len() != weights.len() {
+        return None;
+    }
+    let total: f32 = weights.iter().sum();
+    if !((total - 1.0).abs() <= AFFINE_WEIGHT_TOLERANCE) {
+        return None;
+    }
+    let offset = rest
+        .iter()
+        .zip(&weights[1..])
+        .fold(T::Diff::ZERO, |acc, (&p, &w)| {
+            acc.add(p.diff(first).scale(w))
+        });
+    Some(first.offset(offset))
+}

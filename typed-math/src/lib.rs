@@ -1,0 +1,63 @@
+//! # typed-math
+//!
+//! Frame-tagged, zero-cost geometry over [glam]: the classic 3D bugs —
+//! adding two points, mixing coordinate frames, transforming a normal with
+//! the point matrix, projecting a direction, passing degrees as radians,
+//! blending sRGB-encoded colours — fail to compile, while the generated code
+//! is that of plain glam.
+//!
+//! ```
+//! use typed_math::prelude::*;
+//!
+//! let eye = Point3::<World>::new(0.0, 1.0, 3.0);
+//! let view = Mat4::look_at(eye, Point3::ORIGIN, Vec3::Y).unwrap();
+//! let proj = Mat4::perspective(degs(60.0), 16.0 / 9.0, 0.1, 100.0).unwrap();
+//! let model: Mat4<Model, World> = Mat4::rotate_y(degs(30.0)).then_translate(Vec3::new(0.0, 0.5, 0.0));
+//!
+//! // Frames line up, so this compiles: Model -> World -> View -> Clip.
+//! let mvp = model.then(view).then(proj);
+//! let clip = mvp * Point3::<Model>::new(0.0, 0.0, 0.0);
+//! let ndc = clip.perspective_divide().unwrap();
+//! let pixel = Mat4::viewport(1920.0, 1080.0) * ndc;
+//! assert!(pixel.x() > 0.0 && pixel.x() < 1920.0);
+//! ```
+//!
+//! Existing glam code adopts the types gradually: every type has
+//! `from_glam`/`to_glam`, and slices cast both ways without copying.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![warn(missing_docs)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("typed-math needs either the `std` or the `libm` feature for its float functions");
+
+mod value;
+
+mod affine;
+mod angle;
+mod clip;
+mod dir;
+mod frame;
+mod math;
+mod normal;
+mod point;
+mod vector;
+
+pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
+pub use angle::{Angle, degs, rads, turns};
+pub use clip::ClipPoint;
+pub use dir::Dir3;
+pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
+pub use normal::Normal3;
+pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
+pub use vector::{Vec2, Vec3};
+
+/// Re-export of the glam version this crate wraps, for the escape hatches.
+pub use glam;
+
+/// Everything a typical user needs, in one import.
+pub mod prelude {
+    pub use crate::{
+        Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, Frame, Linear, Model, Ndc, Normal3,
+        Point2, Point3, Screen, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,
+    };
+}

@@ -1,0 +1,66 @@
+//! Surface normals: covectors that transform with the inverse-transpose.
+
+use core::marker::PhantomData;
+
+use crate::value::{impl_linear_ops, impl_tagged_value};
+use crate::{Dir3, Vec3};
+
+/// A surface normal in frame `F`, not necessarily unit length.
+///
+/// A normal is perpendicular to a surface's tangents. Under a non-uniform
+/// scale the point matrix would tilt it off the surface, so normals only
+/// transform through a [`NormalMatrix`](crate::NormalMatrix).
+///
+/// ```
+/// use typed_math::{Normal3, Vec3, Model};
+/// let n = Normal3::<Model>::new(0.0, 2.0, 0.0);
+/// assert_eq!(n.dot(Vec3::new(1.0, 0.0, 0.0)), 0.0);
+/// assert_eq!(n.normalize().unwrap().to_vec(), Vec3::Y);
+/// ```
+#[repr(transparent)]
+pub struct Normal3<F>(pub(crate) glam::Vec3, pub(crate) PhantomData<fn() -> F>);
+
+impl_tagged_value!(Normal3, glam::Vec3, mint::Vector3<f32>);
+// Sums and scalings of normals stay normals: smooth vertex normals are the
+// (weighted) sum of face normals.
+impl_linear_ops!(Normal3, glam::Vec3);
+
+impl<F> Normal3<F> {
+    /// A normal from its components.
+    #[inline(always)]
+    pub const fn new(x: f32, y: f32, z: f32) -> Self {
+        Self::from_glam(glam::Vec3::new(x, y, z))
+    }
+    /// The x component.
+    #[inline(always)]
+    pub const fn x(self) -> f32 {
+        self.0.x
+    }
+    /// The y component.
+    #[inline(always)]
+    pub const fn y(self) -> f32 {
+        self.0.y
+    }
+    /// The z component.
+    #[inline(always)]
+    pub const fn z(self) -> f32 {
+        self.0.z
+    }
+    /// Pairing with a tangent vector: zero when the vector lies in the
+    /// surface.
+    #[inline(always)]
+    pub fn dot(self, v: Vec3<F>) -> f32 {
+        self.0.dot(v.0)
+    }
+    /// Euclidean length.
+    #[inline(always)]
+    pub fn length(self) -> f32 {
+        self.0.length()
+    }
+    /// The unit direction of this normal, or `None` for zero or non-finite
+    /// normals.
+    #[inline]
+    pub fn normalize(self) -> Option<Dir3<F>> {
+        Dir3::new(Vec3::from_glam(self.0))
+    }
+}

@@ -1,0 +1,234 @@
+//! Positions: affine points with a frame.
+
+use core::marker::PhantomData;
+use core::ops::{Add, AddAssign, Mul, Sub, SubAssign};
+
+use crate::value::impl_tagged_value;
+use crate::{Affine, Vec2, Vec3};
+
+/// A 2D position in frame `F` (pixel positions, texture coordinates, ...).
+#[repr(transparent)]
+pub struct Point2<F>(pub(crate) glam::Vec2, pub(crate) PhantomData<fn() -> F>);
+
+/// A 3D position in frame `F`.
+///
+/// Points are affine: `point - point` is a [`Vec3`], `point ± vector` is a
+/// point, and points neither add nor scale.
+///
+/// ```
+/// use typed_math::{Point3, Vec3, World};
+/// let a = Point3::<World>::new(1.0, 2.0, 3.0);
+/// let b = a + Vec3::new(1.0, 0.0, 0.0);
+/// assert_eq!(b - a, Vec3::X);
+/// ```
+#[repr(transparent)]
+pub struct Point3<F>(pub(crate) glam::Vec3, pub(crate) PhantomData<fn() -> F>);
+
+impl_tagged_value!(Point2, glam::Vec2, mint::Point2<f32>);
+impl_tagged_value!(Point3, glam::Vec3, mint::Point3<f32>);
+
+/// Implemented by what may be added to (or subtracted from) the point type
+/// `P`: only the vector of the same dimension and frame.
+#[diagnostic::on_unimplemented(
+    message = "cannot add or subtract `{Self}` to or from `{P}`",
+    label = "a point accepts only a vector of its own frame here",
+    note = "points cannot be added: subtract two points to get a vector (`p - q`), \
+            or add a vector (`p + v`); to average points use `lerp` or `barycentric`",
+    note = "values of different frames never mix: transform one into the other's frame first"
+)]
+pub trait PointOffset<P>: Copy {
+    #[doc(hidden)]
+    fn add_to(self, p: P) -> P;
+    #[doc(hidden)]
+    fn sub_from(self, p: P) -> P;
+}
+
+/// Never implemented: it exists to explain why a point cannot be scaled.
+#[diagnostic::on_unimplemented(
+    message = "cannot scale `{Self}` by `{S}`",
+    label = "points cannot be scaled",
+    note = "scaling a point depends on the origin: scale the vector from an origin \
+            (`origin + (p - origin) * s`), or apply a scale transform (`Mat4::scale`)"
+)]
+pub trait ScalePoint<S> {}
+
+macro_rules! point_ops {
+    ($point:ident, $vec:ident) => {
+        impl<F> PointOffset<$point<F>> for $vec<F> {
+            #[inline(always)]
+            fn add_to(self, p: $point<F>) -> $point<F> {
+                $point::from_glam(p.0 + self.0)
+            }
+            #[inline(always)]
+            fn sub_from(self, p: $point<F>) -> $point<F> {
+                $point::from_glam(p.0 - self.0)
+            }
+        }
+        impl<F, V: PointOffset<$point<F>>> Add<V> for $point<F> {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, v: V) -> Self {
+                v.add_to(self)
+            }
+        }
+        impl<F, V: PointOffset<$point<F>>> AddAssign<V> for $point<F> {
+            #[inline(always)]
+            fn add_assign(&mut self, v: V) {
+                *self = v.add_to(*self);
+            }
+        }
+        impl<F, V: PointOffset<$point<F>>> SubAssign<V> for $point<F> {
+            #[inline(always)]
+            fn sub_assign(&mut self, v: V) {
+                *self = v.sub_from(*self);
+            }
+        }
+        /// `point - point = vector`, `point - vector = point`.
+        impl<F, R: PointSub<$point<F>>> Sub<R> for $point<F> {
+            type Output = R::Output;
+            #[inline(always)]
+            fn sub(self, rhs: R) -> R::Output {
+                rhs.sub_from_point(self)
+            }
+        }
+        impl<F> PointSub<$point<F>> for $point<F> {
+            type Output = $vec<F>;
+            #[inline(always)]
+            fn sub_from_point(self, p: $point<F>) -> $vec<F> {
+                $vec::from_glam(p.0 - self.0)
+            }
+        }
+        impl<F> PointSub<$point<F>> for $vec<F> {
+            type Output = $point<F>;
+            #[inline(always)]
+            fn sub_from_point(self, p: $point<F>) -> $point<F> {
+                self.sub_from(p)
+            }
+        }
+        impl<F, S> Mul<S> for $point<F>
+        where
+            $point<F>: ScalePoint<S>,
+        {
+            type Output = Self;
+            fn mul(self, _: S) -> Self {
+                unreachable!("ScalePoint has no implementations")
+            }
+        }
+        impl<F> Affine for $point<F> {
+            type Diff = $vec<F>;
+            #[inline(always)]
+            fn diff(self, other: Self) -> $vec<F> {
+                self - other
+            }
+            #[inline(always)]
+            fn offset(self, d: $vec<F>) -> Self {
+                self + d
+            }
+        }
+    };
+}
+
+/// Implemented by what may be subtracted from the point type `P`: a point of
+/// the same frame (giving a vector) or a vector of the same frame (giving a
+/// point).
+#[diagnostic::on_unimplemented(
+    message = "cannot subtract `{Self}` from `{P}`",
+    label = "only a point or a vector of the same frame can be subtracted here",
+    note = "values of different frames never mix: transform one into the other's frame first"
+)]
+pub trait PointSub<P>: Copy {
+    /// `Vec` for point − point, the point type for point − vector.
+    type Output;
+    #[doc(hidden)]
+    fn sub_from_point(self, p: P) -> Self::Output;
+}
+
+point_ops!(Point2, Vec2);
+point_ops!(Point3, Vec3);
+
+impl<F> Point2<F> {
+    /// The origin of frame `F`.
+    pub const ORIGIN: Self = Self::from_glam(glam::Vec2::ZERO);
+
+    /// A point from its coordinates.
+    #[inline(always)]
+    pub const fn new(x: f32, y: f32) -> Self {
+        Self::from_glam(glam::Vec2::new(x, y))
+    }
+    /// The x coordinate.
+    #[inline(always)]
+    pub const fn x(self) -> f32 {
+        self.0.x
+    }
+    /// The y coordinate.
+    #[inline(always)]
+    pub const fn y(self) -> f32 {
+        self.0.y
+    }
+    /// Distance to another point.
+    #[inline(always)]
+    pub fn distance(self, other: Self) -> f32 {
+        self.0.distance(other.0)
+    }
+    /// The vector from the origin of `F` to this point.
+    #[inline(always)]
+    pub const fn to_vec(self) -> Vec2<F> {
+        Vec2::from_glam(self.0)
+    }
+}
+
+impl<F> Point3<F> {
+    /// The origin of frame `F`.
+    pub const ORIGIN: Self = Self::from_glam(glam::Vec3::ZERO);
+
+    /// A point from its coordinates.
+    #[inline(always)]
+    pub const fn new(x: f32, y: f32, z: f32) -> Self {
+        Self::from_glam(glam::Vec3::new(x, y, z))
+    }
+    /// The x coordinate.
+    #[inline(always)]
+    pub const fn x(self) -> f32 {
+        self.0.x
+    }
+    /// The y coordinate.
+    #[inline(always)]
+    pub const fn y(self) -> f32 {
+        self.0.y
+    }
+    /// The z coordinate.
+    #[inline(always)]
+    pub const fn z(self) -> f32 {
+        self.0.z
+    }
+    /// Distance to another point.
+    #[inline(always)]
+    pub fn distance(self, other: Self) -> f32 {
+        self.0.distance(other.0)
+    }
+    /// Squared distance to another point.
+    #[inline(always)]
+    pub fn distance_squared(self, other: Self) -> f32 {
+        self.0.distance_squared(other.0)
+    }
+    /// The vector from the origin of `F` to this point.
+    #[inline(always)]
+    pub const fn to_vec(self) -> Vec3<F> {
+        Vec3::from_glam(self.0)
+    }
+    /// Component-wise minimum (corner of a bounding box).
+    #[inline(always)]
+    pub fn min(self, other: Self) -> Self {
+        Self::from_glam(self.0.min(other.0))
+    }
+    /// Component-wise maximum (corner of a bounding box).
+    #[inline(always)]
+    pub fn max(self, other: Self) -> Self {
+        Self::from_glam(self.0.max(other.0))
+    }
+    /// Drops the z coordinate.
+    #[inline(always)]
+    pub fn truncate(self) -> Point2<F> {
+        Point2::from_glam(self.0.truncate())
+    }
+}
