@@ -30,6 +30,7 @@
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("typed-math needs either the `std` or the `libm` feature for its float functions");
 
+mod transform;
 mod value;
 
 mod affine;
@@ -37,9 +38,14 @@ mod angle;
 mod clip;
 mod dir;
 mod frame;
+mod mat3;
+mod mat4;
 mod math;
 mod normal;
+mod normal_matrix;
 mod point;
+mod rigid;
+mod rotation;
 mod vector;
 
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
@@ -47,8 +53,14 @@ pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
 pub use dir::Dir3;
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
+pub use mat3::Mat3;
+pub use mat4::Mat4;
 pub use normal::Normal3;
+pub use normal_matrix::NormalMatrix;
 pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
+pub use rigid::Rigid;
+pub use rotation::{EulerOrder, Orientation, Rotation};
+pub use transform::Transform;
 pub use vector::{Vec2, Vec3};
 
 /// Re-export of the glam version this crate wraps, for the escape hatches.
@@ -57,7 +69,8 @@ pub use glam;
 /// Everything a typical user needs, in one import.
 pub mod prelude {
     pub use crate::{
-        Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, Frame, Linear, Model, Ndc, Normal3,
-        Point2, Point3, Screen, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,
+        Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
+        Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Rigid, Rotation, Screen,
+        Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,
     };
 }

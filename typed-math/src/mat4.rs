@@ -1,0 +1,274 @@
+//! Affine transforms and projections between frames, as 4×4 matrices.
+
+use core::marker::PhantomData;
+
+use crate::mat3::MIN_DETERMINANT;
+use crate::transform::impl_tagged_matrix;
+use crate::{
+    AffineFrame, Angle, Clip, ClipPoint, Dir3, Mat3, Ndc, NormalMatrix, Point3, Screen, Transform,
+    Vec3, View,
+};
+
+/// A transform from frame `S` to frame `D`, stored as a column-major 4×4
+/// matrix (column vectors, `M * v`).
+///
+/// For an affine destination frame it is an affine map: points move,
+/// vectors ignore the translation, and normals go through
+/// [`normal_matrix`](Mat4::normal_matrix). With `D = Clip` it is a
+/// projection, which applies to points only and yields a [`ClipPoint`].
+///
+/// Frame-generic constructors and the `then_*` builder methods let a chain of
+/// steps be typed once, at the end, with no intermediate frame spelled out:
+///
+/// ```
+/// use typed_math::prelude::*;
+/// let camera: Mat4<World, View> =
+///     Mat4::look_at(Point3::new(0.0, 0.0, 5.0), Point3::ORIGIN, Vec3::Y).unwrap();
+/// let model_view: Mat4<Model, View> = Mat4::rotate_z(degs(90.0))
+///     .then_translate(Vec3::new(1.0, 0.0, 0.0))
+///     .then(camera);
+/// let p = model_view * Point3::<Model>::new(1.0, 0.0, 0.0);
+/// assert!(p.abs_diff_eq(Point3::new(1.0, 1.0, -5.0), 1e-5));
+/// ```
+#[repr(transparent)]
+pub struct Mat4<S, D>(
+    pub(crate) glam::Mat4,
+    pub(crate) PhantomData<fn() -> (S, D)>,
+);
+
+impl_tagged_matrix!(Mat4, glam::Mat4);
+
+impl<S, D> Mat4<S, D> {
+    /// A translation by `v`, expressed in the destination frame.
+    #[inline]
+    pub fn translate(v: Vec3<D>) -> Self {
+        Self::from_glam(glam::Mat4::from_translation(v.0))
+    }
+    /// A scale along the axes.
+    #[inline]
+    pub fn scale(x: f32, y: f32, z: f32) -> Self {
+        Self::from_glam(glam::Mat4::from_scale(glam::Vec3::new(x, y, z)))
+    }
+    /// The same scale along every axis.
+    #[inline]
+    pub fn uniform_scale(s: f32) -> Self {
+        Self::scale(s, s, s)
+    }
+    /// A rotation about the x axis (counter-clockwise looking down the axis
+    /// towards the origin).
+    #[inline]
+    pub fn rotate_x(angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_x(angle.as_rads()))
+    }
+    /// A rotation about the y axis.
+    #[inline]
+    pub fn rotate_y(angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_y(angle.as_rads()))
+    }
+    /// A rotation about the z axis.
+    #[inline]
+    pub fn rotate_z(angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_z(angle.as_rads()))
+    }
+    /// A rotation about a unit axis through the origin.
+    #[inline]
+    pub fn rotate(axis: Dir3<D>, angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_axis_angle(axis.0, angle.as_rads()))
+    }
+    /// A rotation from Euler angles applied in the explicit `order`
+    /// (see [`EulerOrder`](crate::EulerOrder)).
+    #[inline]
+    pub fn from_euler(order: crate::EulerOrder, a: Angle, b: Angle, c: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_euler(
+            order,
+            a.as_rads(),
+            b.as_rads(),
+            c.as_rads(),
+        ))
+    }
+    /// The affine map `v ↦ linear * v + translation`.
+    #[inline]
+    pub fn from_linear(linear: Mat3<S, D>, translation: Vec3<D>) -> Self {
+        let mut m = glam::Mat4::from_mat3(linear.0);
+        m.w_axis = translation.0.extend(1.0);
+        Self::from_glam(m)
+    }
+    /// The linear (upper-left 3×3) part.
+    #[inline]
+    pub fn linear(&self) -> Mat3<S, D> {
+        Mat3::from_glam(glam::Mat3::from_mat4(self.0))
+    }
+    /// Follows `self` with a translation by `v` in the destination frame.
+    #[inline]
+    pub fn then_translate(self, v: Vec3<D>) -> Self {
+        Self::from_glam(glam::Mat4::from_translation(v.0) * self.0)
+    }
+    /// Follows `self` with a scale along the destination frame's axes.
+    #[inline]
+    pub fn then_scale(self, x: f32, y: f32, z: f32) -> Self {
+        Self::from_glam(glam::Mat4::from_scale(glam::Vec3::new(x, y, z)) * self.0)
+    }
+    /// Follows `self` with a rotation about the destination frame's x axis.
+    #[inline]
+    pub fn then_rotate_x(self, angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_x(angle.as_rads()) * self.0)
+    }
+    /// Follows `self` with a rotation about the destination frame's y axis.
+    #[inline]
+    pub fn then_rotate_y(self, angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_y(angle.as_rads()) * self.0)
+    }
+    /// Follows `self` with a rotation about the destination frame's z axis.
+    #[inline]
+    pub fn then_rotate_z(self, angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_rotation_z(angle.as_rads()) * self.0)
+    }
+    /// Follows `self` with a rotation about a unit axis of the destination
+    /// frame.
+    #[inline]
+    pub fn then_rotate(self, axis: Dir3<D>, angle: Angle) -> Self {
+        Self::from_glam(glam::Mat4::from_axis_angle(axis.0, angle.as_rads()) * self.0)
+    }
+    /// Determinant of the matrix.
+    #[inline]
+    pub fn determinant(&self) -> f32 {
+        self.0.determinant()
+    }
+    /// The inverse transform `D → S`, or `None` if the matrix is singular
+    /// or not finite.
+    ///
+    /// ```
+    /// use typed_math::{Mat4, Model, Point3, Vec3, World};
+    /// let m: Mat4<Model, World> = Mat4::translate(Vec3::new(1.0, 2.0, 3.0));
+    /// let back: Mat4<World, Model> = m.try_inverse().unwrap();
+    /// assert_eq!(back * Point3::new(1.0, 2.0, 3.0), Point3::ORIGIN);
+    /// assert!(Mat4::<Model, World>::scale(1.0, 0.0, 1.0).try_inverse().is_none());
+    /// ```
+    #[inline]
+    pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
+        let det = self.0.determinant();
+        if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {
+            return None;
+        }
+        let inv = self.0.inverse();
+        inv.is_finite().then(|| Mat4::from_glam(inv))
+    }
+    /// The inverse-transpose of the linear part, which carries normals from
+    /// `S` to `D`; `None` if the linear part is singular.
+    #[inline]
+    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>> {
+        self.linear().normal_matrix()
+    }
+}
+
+impl<S> Mat4<S, View> {
+    /// The view transform of a camera at `eye` looking at `target`, with
+    /// `up` roughly up (right-handed: the camera looks down -z of
+    /// [`View`]). `None` if `eye == target`, `up` is parallel to the view
+    /// direction, or any input is not finite.
+    #[inline]
+    pub fn look_at(eye: Point3<S>, target: Point3<S>, up: Vec3<S>) -> Option<Self> {
+        let forward = (target - eye).normalize()?;
+        forward.to_vec().cross(up).normalize()?;
+        Some(Self::from_glam(glam::camera::rh::view::look_at_mat4(
+            eye.0, target.0, up.0,
+        )))
+    }
+}
+
+impl Mat4<View, Clip> {
+    /// Right-handed perspective projection with depth in [0, 1]
+    /// (near → 0, far → 1). `None` unless `0 < fov_y < 180°`,
+    /// `aspect > 0` and `0 < near < far`, all finite.
+    #[inline]
+    pub fn perspective(fov_y: Angle, aspect: f32, near: f32, far: f32) -> Option<Self> {
+        let fov = fov_y.as_rads();
+        let ok = fov > 0.0
+            && fov < core::f32::consts::PI
+            && aspect > 0.0
+            && aspect.is_finite()
+            && near > 0.0
+            && far > near
+            && far.is_finite();
+        ok.then(|| {
+            Self::from_glam(glam::camera::rh::proj::directx::perspective(
+                fov, aspect, near, far,
+            ))
+        })
+    }
+    /// Right-handed orthographic projection with depth in [0, 1] of the box
+    /// `[left, right] × [bottom, top] × [-far, -near]` in view space.
+    /// `None` for empty or non-finite boxes.
+    #[inline]
+    pub fn orthographic(
+        left: f32,
+        right: f32,
+        bottom: f32,
+        top: f32,
+        near: f32,
+        far: f32,
+    ) -> Option<Self> {
+        let finite = [left, right, bottom, top, near, far]
+            .iter()
+            .all(|v| v.is_finite());
+        let ok = finite && right > left && top > bottom && far > near;
+        ok.then(|| {
+            Self::from_glam(glam::camera::rh::proj::directx::orthographic(
+                left, right, bottom, top, near, far,
+            ))
+        })
+    }
+}
+
+impl Mat4<Ndc, Screen> {
+    /// The viewport transform of a `width × height` framebuffer:
+    /// `x = (ndc.x + 1) / 2 · width`, `y = (1 − ndc.y) / 2 · height`,
+    /// `z = ndc.z`, with the origin at the top-left corner.
+    ///
+    /// ```
+    /// use typed_math::{Mat4, Point3};
+    /// let vp = Mat4::viewport(640.0, 480.0);
+    /// assert_eq!(vp * Point3::new(-1.0, 1.0, 0.25), Point3::new(0.0, 0.0, 0.25));
+    /// assert_eq!(vp * Point3::new(1.0, -1.0, 1.0), Point3::new(640.0, 480.0, 1.0));
+    /// ```
+    #[inline]
+    pub fn viewport(width: f32, height: f32) -> Self {
+        Self::viewport_at(0.0, 0.0, width, height)
+    }
+    /// The viewport transform of the `width × height` rectangle whose
+    /// top-left corner is at `(x, y)` pixels.
+    #[inline]
+    pub fn viewport_at(x: f32, y: f32, width: f32, height: f32) -> Self {
+        let (hw, hh) = (0.5 * width, 0.5 * height);
+        Self::from_glam(glam::Mat4::from_cols(
+            glam::Vec4::new(hw, 0.0, 0.0, 0.0),
+            glam::Vec4::new(0.0, -hh, 0.0, 0.0),
+            glam::Vec4::new(0.0, 0.0, 1.0, 0.0),
+            glam::Vec4::new(x + hw, y + hh, 0.0, 1.0),
+        ))
+    }
+}
+
+impl<S, D: AffineFrame> Transform<Point3<S>> for Mat4<S, D> {
+    type Output = Point3<D>;
+    #[inline(always)]
+    fn transform(&self, p: Point3<S>) -> Point3<D> {
+        Point3::from_glam(self.0.transform_point3(p.0))
+    }
+}
+
+impl<S, D: AffineFrame> Transform<Vec3<S>> for Mat4<S, D> {
+    type Output = Vec3<D>;
+    #[inline(always)]
+    fn transform(&self, v: Vec3<S>) -> Vec3<D> {
+        Vec3::from_glam(self.0.transform_vector3(v.0))
+    }
+}
+
+impl<S> Transform<Point3<S>> for Mat4<S, Clip> {
+    type Output = ClipPoint;
+    #[inline(always)]
+    fn transform(&self, p: Point3<S>) -> ClipPoint {
+        ClipPoint::from_glam(self.0 * p.0.extend(1.0))
+    }
+}
