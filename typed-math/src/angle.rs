@@ -112,17 +112,38 @@ impl Angle {
         Self(math::atan2(y, x))
     }
     /// The equivalent angle in [0°, 360°).
+    ///
+    /// The reduction is exact modulo the `f32` value of τ, so an angle
+    /// already in range is returned unchanged. Beyond about 2^24 rad
+    /// consecutive `f32` values are more than a turn apart and the result,
+    /// while still in range, carries no useful direction. NaN or infinite
+    /// input gives NaN.
     #[inline]
     pub fn wrap_positive(self) -> Self {
-        let r = self.0 - TAU * math::floor(self.0 / TAU);
-        // Rounding can land exactly on TAU for tiny negative inputs.
-        Self(if r >= TAU { 0.0 } else { r })
+        // `fmod` is exact: `r` is in (-τ, τ) with the sign of the input.
+        let r = math::fmod(self.0, TAU);
+        let r = if r < 0.0 { r + TAU } else { r };
+        // Rounding lands exactly on τ for tiny negative inputs; `+ 0.0`
+        // turns a `-0.0` input into `+0.0`.
+        Self(if r >= TAU { 0.0 } else { r + 0.0 })
     }
     /// The equivalent angle in [-180°, 180°).
+    ///
+    /// Exact modulo the `f32` value of τ, like
+    /// [`wrap_positive`](Self::wrap_positive): small angles keep their full
+    /// precision.
     #[inline]
     pub fn wrap_signed(self) -> Self {
-        let r = Self(self.0 + PI).wrap_positive().0 - PI;
-        Self(r)
+        let r = math::fmod(self.0, TAU);
+        // Both corrections are exact (Sterbenz): |r| is within a factor of
+        // two of τ whenever one applies.
+        Self(if r >= PI {
+            r - TAU
+        } else if r < -PI {
+            r + TAU
+        } else {
+            r
+        })
     }
     /// The smaller of two angles.
     #[inline]
@@ -135,6 +156,10 @@ impl Angle {
         Self(self.0.max(other.0))
     }
     /// Clamped between `lo` and `hi`.
+    ///
+    /// # Panics
+    ///
+    /// If `lo > hi` or either is NaN, like [`f32::clamp`].
     #[inline]
     pub fn clamp(self, lo: Self, hi: Self) -> Self {
         Self(self.0.clamp(lo.0, hi.0))

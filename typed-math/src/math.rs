@@ -42,13 +42,19 @@ mod imp {
     pub fn round(x: f32) -> f32 {
         x.round()
     }
+    /// The exact remainder of `x / y`, with the sign of `x` (C's `fmodf`).
+    #[inline]
+    pub fn fmod(x: f32, y: f32) -> f32 {
+        x % y
+    }
 }
 
 #[cfg(not(feature = "std"))]
 mod imp {
     pub use libm::{acosf as acos, asinf as asin, atan2f as atan2, cosf as cos};
     pub use libm::{
-        floorf as floor, powf, roundf as round, sinf as sin, sqrtf as sqrt, tanf as tan,
+        floorf as floor, fmodf as fmod, powf, roundf as round, sinf as sin, sqrtf as sqrt,
+        tanf as tan,
     };
 }
 
