@@ -40,6 +40,8 @@ mod frame;
 mod math;
 mod normal;
 mod point;
+mod polar;
+mod spherical;
 mod vector;
 
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
@@ -49,6 +51,8 @@ pub use dir::Dir3;
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
 pub use normal::Normal3;
 pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
+pub use polar::Polar;
+pub use spherical::Spherical;
 pub use vector::{Vec2, Vec3};
 
 /// Re-export of the glam version this crate wraps, for the escape hatches.

@@ -1,6 +1,8 @@
 //! Scalar functions that `core` lacks: `std` when available, `libm` otherwise.
 
 #[cfg(feature = "std")]
+// Keeps the same set of functions as the libm variant, used or not.
+#[allow(dead_code)]
 mod imp {
     #[inline]
     pub fn sin(x: f32) -> f32 {
