@@ -52,6 +52,8 @@ mod imp {
 }
 
 #[cfg(not(feature = "std"))]
+// Keeps the same set of functions as the std variant, used or not.
+#[allow(unused_imports)]
 mod imp {
     pub use libm::{acosf as acos, asinf as asin, atan2f as atan2, cosf as cos};
     pub use libm::{
