@@ -12,8 +12,9 @@ const HEIGHT: usize = 24;
 fn main() {
     let camera: Mat4<World, View> =
         Mat4::look_at(Point3::new(2.5, 2.0, 4.0), Point3::ORIGIN, Vec3::Y).expect("valid camera");
-    let projection = Mat4::perspective(degs(50.0), WIDTH as f32 / (2.0 * HEIGHT as f32), 0.1, 100.0)
-        .expect("valid projection");
+    let projection =
+        Mat4::perspective(degs(50.0), WIDTH as f32 / (2.0 * HEIGHT as f32), 0.1, 100.0)
+            .expect("valid projection");
     // Terminal cells are about twice as tall as wide, hence the aspect ratio above.
     let viewport = Mat4::viewport(WIDTH as f32, HEIGHT as f32);
 

@@ -44,8 +44,10 @@ mod math;
 mod normal;
 mod normal_matrix;
 mod point;
+mod polar;
 mod rigid;
 mod rotation;
+mod spherical;
 mod vector;
 
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
@@ -58,8 +60,10 @@ pub use mat4::Mat4;
 pub use normal::Normal3;
 pub use normal_matrix::NormalMatrix;
 pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
+pub use polar::Polar;
 pub use rigid::Rigid;
 pub use rotation::{EulerOrder, Orientation, Rotation};
+pub use spherical::Spherical;
 pub use transform::Transform;
 pub use vector::{Vec2, Vec3};
 
@@ -70,7 +74,8 @@ pub use glam;
 pub mod prelude {
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
-        Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Rigid, Rotation, Screen,
-        Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,
+        Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
+        Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads,
+        turns,
     };
 }

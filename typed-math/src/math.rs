@@ -1,6 +1,8 @@
 //! Scalar functions that `core` lacks: `std` when available, `libm` otherwise.
 
 #[cfg(feature = "std")]
+// Keeps the same set of functions as the libm variant, used or not.
+#[allow(dead_code)]
 mod imp {
     #[inline]
     pub fn sin(x: f32) -> f32 {
@@ -42,13 +44,21 @@ mod imp {
     pub fn round(x: f32) -> f32 {
         x.round()
     }
+    /// The exact remainder of `x / y`, with the sign of `x` (C's `fmodf`).
+    #[inline]
+    pub fn fmod(x: f32, y: f32) -> f32 {
+        x % y
+    }
 }
 
 #[cfg(not(feature = "std"))]
+// Keeps the same set of functions as the std variant, used or not.
+#[allow(unused_imports)]
 mod imp {
     pub use libm::{acosf as acos, asinf as asin, atan2f as atan2, cosf as cos};
     pub use libm::{
-        floorf as floor, powf, roundf as round, sinf as sin, sqrtf as sqrt, tanf as tan,
+        floorf as floor, fmodf as fmod, powf, roundf as round, sinf as sin, sqrtf as sqrt,
+        tanf as tan,
     };
 }
 
