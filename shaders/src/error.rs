@@ -1,0 +1,246 @@
+//! Error types: one per concern, all convertible into [`RenderError`].
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// A mesh whose data is inconsistent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MeshError {
+    /// A triangle refers to a vertex that does not exist.
+    IndexOutOfRange {
+        /// Triangle number.
+        triangle: usize,
+        /// The offending index.
+        index: u32,
+        /// Number of vertices in the mesh.
+        vertex_count: usize,
+    },
+    /// A position is NaN or infinite.
+    NonFinitePosition {
+        /// Vertex number.
+        vertex: usize,
+    },
+    /// A normal, texture coordinate or colour is NaN or infinite.
+    NonFiniteAttribute {
+        /// Which attribute.
+        attribute: &'static str,
+        /// Vertex number.
+        vertex: usize,
+    },
+    /// An attribute array does not have one entry per vertex.
+    AttributeLength {
+        /// Which attribute.
+        attribute: &'static str,
+        /// Its length.
+        len: usize,
+        /// Number of vertices.
+        vertex_count: usize,
+    },
+    /// Generator parameters that describe no surface.
+    InvalidParameter(String),
+}
+
+impl fmt::Display for MeshError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::IndexOutOfRange { triangle, index, vertex_count } => write!(
+                f,
+                "triangle {triangle} uses vertex index {index}, but the mesh has only {vertex_count} vertices"
+            ),
+            Self::NonFinitePosition { vertex } => write!(f, "vertex {vertex} has a NaN or infinite position"),
+            Self::NonFiniteAttribute { attribute, vertex } => {
+                write!(f, "vertex {vertex} has a NaN or infinite value in {attribute}")
+            }
+            Self::AttributeLength { attribute, len, vertex_count } => write!(
+                f,
+                "{attribute} has {len} entries but the mesh has {vertex_count} vertices"
+            ),
+            Self::InvalidParameter(msg) => write!(f, "invalid mesh parameters: {msg}"),
+        }
+    }
+}
+impl std::error::Error for MeshError {}
+
+/// A Wavefront OBJ file that could not be loaded.
+#[derive(Debug)]
+pub struct ObjError {
+    /// The file, or `<memory>` for parsed strings.
+    pub path: PathBuf,
+    /// 1-based line of the problem, when it can be located.
+    pub line: Option<usize>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ObjError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "{}:{line}: {}", self.path.display(), self.message),
+            None => write!(f, "{}: {}", self.path.display(), self.message),
+        }
+    }
+}
+impl std::error::Error for ObjError {}
+
+/// An image that could not be created, read or written.
+#[derive(Debug)]
+pub enum ImageError {
+    /// Width or height is zero, or too large to address.
+    InvalidSize {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
+    /// The pixel buffer does not match the size.
+    BufferLength {
+        /// Expected number of pixels.
+        expected: usize,
+        /// Actual number.
+        actual: usize,
+    },
+    /// A PNG could not be decoded or encoded.
+    Png {
+        /// The file, if any.
+        path: Option<PathBuf>,
+        /// The codec's message.
+        message: String,
+    },
+    /// The file could not be opened or written.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+}
+
+impl fmt::Display for ImageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidSize { width, height } => {
+                write!(f, "invalid image size {width}×{height}: both sides must be at least 1")
+            }
+            Self::BufferLength { expected, actual } => {
+                write!(f, "pixel buffer has {actual} pixels, expected {expected}")
+            }
+            Self::Png { path: Some(p), message } => write!(f, "{}: PNG error: {message}", p.display()),
+            Self::Png { path: None, message } => write!(f, "PNG error: {message}"),
+            Self::Io { path, source } => write!(f, "{}: {source}", path.display()),
+        }
+    }
+}
+impl std::error::Error for ImageError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Io { source, .. } => Some(source),
+            _ => None,
+        }
+    }
+}
+
+/// A scene that no backend can render.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SceneError {
+    /// The camera's viewport has a zero side.
+    EmptyViewport {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// The camera's view or projection is degenerate (e.g. eye at target,
+    /// near ≥ far, fov outside (0°, 180°)).
+    InvalidCamera(String),
+    /// More lights than the shaders support.
+    TooManyLights {
+        /// Lights in the scene.
+        count: usize,
+        /// The limit, [`MAX_LIGHTS`](crate::MAX_LIGHTS).
+        max: usize,
+    },
+    /// A light with a non-finite or negative parameter.
+    InvalidLight {
+        /// Light number.
+        light: usize,
+    },
+    /// An instance whose transform is singular or not finite.
+    InvalidTransform {
+        /// Instance number.
+        instance: usize,
+    },
+    /// A textured material without a texture.
+    MissingTexture {
+        /// Instance number.
+        instance: usize,
+    },
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::EmptyViewport { width, height } => {
+                write!(f, "camera viewport is {width}×{height}: both sides must be at least 1 pixel")
+            }
+            Self::InvalidCamera(msg) => write!(f, "invalid camera: {msg}"),
+            Self::TooManyLights { count, max } => {
+                write!(f, "scene has {count} lights; the shaders support at most {max}")
+            }
+            Self::InvalidLight { light } => {
+                write!(f, "light {light} has a NaN, infinite or negative parameter")
+            }
+            Self::InvalidTransform { instance } => {
+                write!(f, "instance {instance} has a singular or non-finite model transform")
+            }
+            Self::MissingTexture { instance } => {
+                write!(f, "instance {instance} uses textured shading but its material has no texture")
+            }
+        }
+    }
+}
+impl std::error::Error for SceneError {}
+
+/// The error every backend's error converts into.
+#[derive(Debug)]
+pub enum RenderError {
+    /// The scene is invalid whatever the backend.
+    Scene(SceneError),
+    /// The output image could not be produced.
+    Image(ImageError),
+    /// A backend-specific failure (no adapter, device lost, ...).
+    Backend {
+        /// Which backend.
+        backend: &'static str,
+        /// What went wrong and, where known, how to fix it.
+        message: String,
+    },
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Scene(e) => e.fmt(f),
+            Self::Image(e) => e.fmt(f),
+            Self::Backend { backend, message } => write!(f, "{backend} backend: {message}"),
+        }
+    }
+}
+impl std::error::Error for RenderError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Scene(e) => Some(e),
+            Self::Image(e) => Some(e),
+            Self::Backend { .. } => None,
+        }
+    }
+}
+impl From<SceneError> for RenderError {
+    fn from(e: SceneError) -> Self {
+        Self::Scene(e)
+    }
+}
+impl From<ImageError> for RenderError {
+    fn from(e: ImageError) -> Self {
+        Self::Image(e)
+    }
+}

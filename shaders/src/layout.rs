@@ -1,0 +1,261 @@
+//! Host ↔ shader data layouts with one source of truth.
+//!
+//! Every struct shared with WGSL is declared once, in Rust, through
+//! [`wgsl_struct!`](crate::wgsl_struct) (uniforms) or
+//! [`wgsl_vertex!`](crate::wgsl_vertex) (vertex inputs). The macros emit a
+//! `#[repr(C)]`, `Pod` Rust struct *and* its WGSL declaration; the shader
+//! sources are assembled as "generated declarations + hand-written code", so
+//! the two sides cannot drift. Tests additionally parse every shader with
+//! naga and compare naga's computed offsets and sizes with `offset_of!`.
+
+use std::fmt::Write as _;
+
+use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Normal3, NormalMatrix, Point2, Point3, Vec3};
+
+/// A Rust type with a known WGSL spelling and an identical memory layout
+/// when placed at a correctly aligned offset.
+pub trait WgslType: bytemuck::Pod {
+    /// The WGSL type, e.g. `vec4<f32>`.
+    fn wgsl_type() -> String;
+}
+
+macro_rules! wgsl_scalar_types {
+    ($($ty:ty => $wgsl:literal),* $(,)?) => {$(
+        impl WgslType for $ty {
+            fn wgsl_type() -> String {
+                $wgsl.to_owned()
+            }
+        }
+    )*};
+}
+
+wgsl_scalar_types! {
+    f32 => "f32",
+    u32 => "u32",
+    i32 => "i32",
+    [f32; 2] => "vec2<f32>",
+    [f32; 3] => "vec3<f32>",
+    [f32; 4] => "vec4<f32>",
+    glam::Vec2 => "vec2<f32>",
+    glam::Vec3 => "vec3<f32>",
+    glam::Vec4 => "vec4<f32>",
+    glam::Mat4 => "mat4x4<f32>",
+    Color<LinearRgb> => "vec3<f32>",
+    Color<LinearRgba> => "vec4<f32>",
+}
+
+impl<F: 'static> WgslType for Point2<F> {
+    fn wgsl_type() -> String {
+        "vec2<f32>".to_owned()
+    }
+}
+impl<F: 'static> WgslType for Point3<F> {
+    fn wgsl_type() -> String {
+        "vec3<f32>".to_owned()
+    }
+}
+impl<F: 'static> WgslType for Vec3<F> {
+    fn wgsl_type() -> String {
+        "vec3<f32>".to_owned()
+    }
+}
+impl<F: 'static> WgslType for Normal3<F> {
+    fn wgsl_type() -> String {
+        "vec3<f32>".to_owned()
+    }
+}
+impl<S: 'static, D: 'static> WgslType for Mat4<S, D> {
+    fn wgsl_type() -> String {
+        "mat4x4<f32>".to_owned()
+    }
+}
+impl<T: WgslType, const N: usize> WgslType for [T; N]
+where
+    [T; N]: bytemuck::Pod,
+{
+    fn wgsl_type() -> String {
+        format!("array<{}, {N}>", T::wgsl_type())
+    }
+}
+
+/// A normal matrix laid out as WGSL's `mat3x3<f32>`: three columns, each
+/// padded to 16 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GpuNormalMatrix<S, D> {
+    columns: [[f32; 4]; 3],
+    frames: core::marker::PhantomData<fn() -> (S, D)>,
+}
+
+// SAFETY: `#[repr(C)]` of `[[f32; 4]; 3]` (Pod, no padding) and a zero-sized
+// PhantomData; every bit pattern is a valid value.
+unsafe impl<S: 'static, D: 'static> bytemuck::Zeroable for GpuNormalMatrix<S, D> {}
+// SAFETY: as above; `PhantomData<fn() -> (S, D)>` is `Copy + 'static`.
+unsafe impl<S: 'static, D: 'static> bytemuck::Pod for GpuNormalMatrix<S, D> {}
+
+impl<S, D> From<NormalMatrix<S, D>> for GpuNormalMatrix<S, D> {
+    fn from(m: NormalMatrix<S, D>) -> Self {
+        let c = m.to_glam().to_cols_array_2d();
+        Self {
+            columns: c.map(|[x, y, z]| [x, y, z, 0.0]),
+            frames: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<S, D> GpuNormalMatrix<S, D> {
+    /// The matrix back in its typed CPU form (what the CPU shaders use).
+    pub fn to_normal_matrix(&self) -> NormalMatrix<S, D> {
+        let c = self.columns.map(|[x, y, z, _]| glam::Vec3::new(x, y, z));
+        NormalMatrix::from_glam(glam::Mat3::from_cols(c[0], c[1], c[2]))
+    }
+}
+
+impl<S: 'static, D: 'static> WgslType for GpuNormalMatrix<S, D> {
+    fn wgsl_type() -> String {
+        "mat3x3<f32>".to_owned()
+    }
+}
+
+/// One field of a shared struct as Rust lays it out.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WgslMember {
+    /// Field name, identical on both sides.
+    pub name: &'static str,
+    /// WGSL type of the field.
+    pub wgsl_type: String,
+    /// Byte offset in the Rust struct (`offset_of!`).
+    pub offset: usize,
+    /// Vertex attribute location, for vertex-input structs.
+    pub location: Option<u32>,
+}
+
+/// A Rust struct mirrored by a generated WGSL struct declaration.
+pub trait WgslStruct: WgslType {
+    /// The struct's name on both sides.
+    const NAME: &'static str;
+    /// The fields in declaration order.
+    fn members() -> Vec<WgslMember>;
+    /// The WGSL declaration of this struct.
+    fn declaration() -> String {
+        let mut s = format!("struct {} {{\n", Self::NAME);
+        for m in Self::members() {
+            let loc = m.location.map(|l| format!("@location({l}) ")).unwrap_or_default();
+            let _ = writeln!(s, "    {loc}{}: {},", m.name, m.wgsl_type);
+        }
+        s.push_str("}\n");
+        s
+    }
+}
+
+/// Declares a uniform struct shared with WGSL: a `#[repr(C)]`, `Pod` Rust
+/// struct plus its [`WgslStruct`] declaration. Padding must be explicit
+/// (`Pod` refuses implicit padding); the naga layout test checks the rest.
+#[macro_export]
+macro_rules! wgsl_struct {
+    ($(#[$meta:meta])* pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)? }) => {
+        $(#[$meta])*
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
+
+        impl $crate::layout::WgslType for $name {
+            fn wgsl_type() -> String {
+                stringify!($name).to_owned()
+            }
+        }
+        impl $crate::layout::WgslStruct for $name {
+            const NAME: &'static str = stringify!($name);
+            fn members() -> Vec<$crate::layout::WgslMember> {
+                vec![$($crate::layout::WgslMember {
+                    name: stringify!($field),
+                    wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
+                    offset: core::mem::offset_of!($name, $field),
+                    location: None,
+                }),*]
+            }
+        }
+    };
+}
+
+/// Declares a vertex-input struct shared with WGSL: like
+/// [`wgsl_struct!`](crate::wgsl_struct), with `@location(i)` attributes
+/// numbered in field order, and a [`VertexLayout`] for the GPU pipeline.
+#[macro_export]
+macro_rules! wgsl_vertex {
+    ($(#[$meta:meta])* pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)? }) => {
+        $(#[$meta])*
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
+
+        impl $crate::layout::WgslType for $name {
+            fn wgsl_type() -> String {
+                stringify!($name).to_owned()
+            }
+        }
+        impl $crate::layout::WgslStruct for $name {
+            const NAME: &'static str = stringify!($name);
+            fn members() -> Vec<$crate::layout::WgslMember> {
+                let mut location = 0u32;
+                vec![$({
+                    let m = $crate::layout::WgslMember {
+                        name: stringify!($field),
+                        wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
+                        offset: core::mem::offset_of!($name, $field),
+                        location: Some(location),
+                    };
+                    location += 1;
+                    m
+                }),*]
+            }
+        }
+        impl $crate::layout::VertexLayout for $name {}
+    };
+}
+
+/// The WGSL vertex formats this project uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VertexFormat {
+    /// `vec2<f32>`
+    Float32x2,
+    /// `vec3<f32>`
+    Float32x3,
+    /// `vec4<f32>`
+    Float32x4,
+}
+
+/// One vertex attribute as a GPU pipeline needs it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexAttribute {
+    /// Shader location.
+    pub location: u32,
+    /// Attribute format.
+    pub format: VertexFormat,
+    /// Byte offset in the vertex.
+    pub offset: u64,
+}
+
+/// A vertex struct usable as a vertex buffer element.
+pub trait VertexLayout: WgslStruct {
+    /// Bytes between consecutive vertices.
+    fn stride() -> u64 {
+        core::mem::size_of::<Self>() as u64
+    }
+    /// The attributes, derived from the same declaration as the WGSL.
+    fn attributes() -> Vec<VertexAttribute> {
+        Self::members()
+            .into_iter()
+            .map(|m| VertexAttribute {
+                location: m.location.expect("vertex structs number every field"),
+                format: match m.wgsl_type.as_str() {
+                    "vec2<f32>" => VertexFormat::Float32x2,
+                    "vec3<f32>" => VertexFormat::Float32x3,
+                    "vec4<f32>" => VertexFormat::Float32x4,
+                    other => unreachable!("vertex attribute type {other} is not supported"),
+                },
+                offset: m.offset as u64,
+            })
+            .collect()
+    }
+}
