@@ -35,6 +35,7 @@ mod value;
 mod affine;
 mod angle;
 mod clip;
+mod color;
 mod dir;
 mod frame;
 mod math;
@@ -45,6 +46,11 @@ mod vector;
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
+pub use color::{
+    Color, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
+    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba, srgb, srgb_decode,
+    srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+};
 pub use dir::Dir3;
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
 pub use normal::Normal3;
@@ -59,5 +65,8 @@ pub mod prelude {
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, Frame, Linear, Model, Ndc, Normal3,
         Point2, Point3, Screen, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,
+    };
+    pub use crate::{
+        Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,
     };
 }

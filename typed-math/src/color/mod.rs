@@ -1,0 +1,250 @@
+//! Colours typed by their colour space.
+//!
+//! A [`Color<S>`] is a plain glam vector or byte array tagged with its
+//! [`ColorSpace`] `S`. Linear-light colours ([`LinearRgb`], [`LinearRgba`],
+//! [`PremultipliedRgba`]) form a vector space: they add, scale, multiply
+//! channel-wise and interpolate with [`lerp`](crate::lerp). Encoded colours
+//! ([`Srgb`], [`Srgba`], [`Srgb8`], [`Srgba8`], [`Hsl`]) are for storage,
+//! display and picking; blending them is the classic "dark fringes" bug, so it
+//! does not compile. Every conversion is an explicit method.
+//!
+//! Alpha is coverage: it is never gamma-encoded, in any space.
+
+use core::fmt;
+use core::marker::PhantomData;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Sub, SubAssign};
+
+use crate::Linear;
+
+mod hsl;
+mod rgb;
+mod space;
+mod transfer;
+
+pub use rgb::{hsl, linear_rgb, linear_rgba, srgb, srgb8, srgba, srgba8};
+pub use space::{
+    ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba, SameColorSpace,
+    Srgb, Srgb8, Srgba, Srgba8,
+};
+pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
+
+/// A colour in the colour space `S`, stored exactly as `S::Storage`
+/// (`#[repr(transparent)]`, [`bytemuck::Pod`]).
+///
+/// ```
+/// use typed_math::{lerp, Color, LinearRgb, Srgb8};
+///
+/// // Decode what the texture stores, shade in linear light, encode for the
+/// // framebuffer.
+/// let albedo = Color::<Srgb8>::new(200, 120, 40).to_linear();
+/// let light = Color::<LinearRgb>::new(1.0, 0.9, 0.8) * 0.8;
+/// let ambient = Color::<LinearRgb>::new(0.05, 0.05, 0.08);
+/// let lit = albedo * light + albedo * ambient;
+/// let out: Color<Srgb8> = lit.to_srgb8();
+/// assert_eq!(format!("{out:?}"), "Color<Srgb8>[188, 105, 32]");
+///
+/// // Halfway between black and white, in linear light, is not code 128.
+/// let grey = lerp(Color::<LinearRgb>::BLACK, Color::WHITE, 0.5);
+/// assert_eq!(grey.to_srgb8(), Color::<Srgb8>::new(188, 188, 188));
+/// ```
+#[repr(transparent)]
+pub struct Color<S: ColorSpace>(pub(crate) S::Storage, pub(crate) PhantomData<fn() -> S>);
+
+impl<S: ColorSpace> Clone for Color<S> {
+    #[inline(always)]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S: ColorSpace> Copy for Color<S> {}
+impl<S: ColorSpace> PartialEq for Color<S> {
+    #[inline]
+    fn eq(&self, other: &Self) -> bool {
+        self.0 == other.0
+    }
+}
+impl Eq for Color<Srgb8> {}
+impl Eq for Color<Srgba8> {}
+impl core::hash::Hash for Color<Srgb8> {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.0.hash(state);
+    }
+}
+impl core::hash::Hash for Color<Srgba8> {
+    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
+        self.0.hash(state);
+    }
+}
+
+/// Prints `Color<Space>[channels]`, honouring the formatter's options (e.g.
+/// `{:.3?}`).
+impl<S: ColorSpace> fmt::Debug for Color<S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("Color<")?;
+        f.write_str(S::NAME)?;
+        f.write_str(">")?;
+        S::fmt_channels(&self.0, f)
+    }
+}
+
+// SAFETY: `Color<S>` is `#[repr(transparent)]` over `S::Storage`, which the
+// `ColorSpace` trait requires to be `Pod` (hence `Zeroable`); the only other
+// field is a zero-sized, alignment-1 `PhantomData`. So `Color<S>` has exactly
+// the size, alignment, absence of padding and valid bit patterns of
+// `S::Storage` (also asserted at compile time for every space).
+unsafe impl<S: ColorSpace> bytemuck::Zeroable for Color<S> {}
+// SAFETY: as above; `Color<S>` is `Copy`, and `'static` because `S: 'static`
+// (a `ColorSpace` bound) and `S::Storage: 'static` (implied by `Pod`).
+unsafe impl<S: ColorSpace> bytemuck::Pod for Color<S> {}
+
+impl<S: ColorSpace> Color<S> {
+    /// Wraps a raw storage value, asserting that it is in space `S`.
+    #[inline(always)]
+    pub const fn from_storage(s: S::Storage) -> Self {
+        Self(s, PhantomData)
+    }
+    /// The raw storage value, space forgotten.
+    #[inline(always)]
+    pub const fn to_storage(self) -> S::Storage {
+        self.0
+    }
+    /// Views a slice of raw storage values (e.g. `[[u8; 4]]` pixels) as
+    /// colours in space `S`, zero-copy.
+    #[inline]
+    pub fn slice_from_storage(values: &[S::Storage]) -> &[Self] {
+        bytemuck::cast_slice(values)
+    }
+    /// Views a mutable slice of raw storage values as colours in space `S`.
+    #[inline]
+    pub fn slice_from_storage_mut(values: &mut [S::Storage]) -> &mut [Self] {
+        bytemuck::cast_slice_mut(values)
+    }
+    /// Views a slice of colours as their raw storage values, zero-copy.
+    #[inline]
+    pub fn slice_to_storage(values: &[Self]) -> &[S::Storage] {
+        bytemuck::cast_slice(values)
+    }
+    /// Views a mutable slice of colours as their raw storage values.
+    #[inline]
+    pub fn slice_to_storage_mut(values: &mut [Self]) -> &mut [S::Storage] {
+        bytemuck::cast_slice_mut(values)
+    }
+}
+
+impl<S: LinearColorSpace> Color<S> {
+    /// Channel-wise product (also `self * other`): a surface colour filtering
+    /// light, a tint.
+    #[inline(always)]
+    pub fn mul_elements(self, other: Self) -> Self {
+        Self::from_storage(S::mul(self.0, other.0))
+    }
+}
+
+impl<S: LinearColorSpace, T: SameColorSpace<S>> Add<Color<T>> for Color<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, rhs: Color<T>) -> Self {
+        Self::from_storage(S::add(self.0, T::cast(rhs.0)))
+    }
+}
+impl<S: LinearColorSpace, T: SameColorSpace<S>> Sub<Color<T>> for Color<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, rhs: Color<T>) -> Self {
+        Self::from_storage(S::sub(self.0, T::cast(rhs.0)))
+    }
+}
+/// Channel-wise product, as [`Color::mul_elements`].
+impl<S: LinearColorSpace, T: SameColorSpace<S>> Mul<Color<T>> for Color<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, rhs: Color<T>) -> Self {
+        Self::from_storage(S::mul(self.0, T::cast(rhs.0)))
+    }
+}
+impl<S: LinearColorSpace, T: SameColorSpace<S>> AddAssign<Color<T>> for Color<S> {
+    #[inline(always)]
+    fn add_assign(&mut self, rhs: Color<T>) {
+        *self = *self + rhs;
+    }
+}
+impl<S: LinearColorSpace, T: SameColorSpace<S>> SubAssign<Color<T>> for Color<S> {
+    #[inline(always)]
+    fn sub_assign(&mut self, rhs: Color<T>) {
+        *self = *self - rhs;
+    }
+}
+impl<S: LinearColorSpace, T: SameColorSpace<S>> MulAssign<Color<T>> for Color<S> {
+    #[inline(always)]
+    fn mul_assign(&mut self, rhs: Color<T>) {
+        *self = *self * rhs;
+    }
+}
+impl<S: LinearColorSpace> Mul<f32> for Color<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, rhs: f32) -> Self {
+        Self::from_storage(S::scale(self.0, rhs))
+    }
+}
+impl<S: LinearColorSpace> Mul<Color<S>> for f32 {
+    type Output = Color<S>;
+    #[inline(always)]
+    fn mul(self, rhs: Color<S>) -> Color<S> {
+        rhs * self
+    }
+}
+impl<S: LinearColorSpace> MulAssign<f32> for Color<S> {
+    #[inline(always)]
+    fn mul_assign(&mut self, rhs: f32) {
+        *self = *self * rhs;
+    }
+}
+impl<S: LinearColorSpace> Div<f32> for Color<S> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, rhs: f32) -> Self {
+        Self::from_storage(S::div(self.0, rhs))
+    }
+}
+impl<S: LinearColorSpace> DivAssign<f32> for Color<S> {
+    #[inline(always)]
+    fn div_assign(&mut self, rhs: f32) {
+        *self = *self / rhs;
+    }
+}
+impl<S: LinearColorSpace> core::iter::Sum for Color<S> {
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::from_storage(S::ZERO), |a, b| a + b)
+    }
+}
+impl<S: LinearColorSpace> Linear for Color<S> {
+    const ZERO: Self = Self::from_storage(S::ZERO);
+    #[inline(always)]
+    fn add(self, other: Self) -> Self {
+        self + other
+    }
+    #[inline(always)]
+    fn scale(self, s: f32) -> Self {
+        self * s
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<S: ColorSpace> serde::Serialize for Color<S>
+where
+    S::Storage: serde::Serialize,
+{
+    fn serialize<Ser: serde::Serializer>(&self, s: Ser) -> Result<Ser::Ok, Ser::Error> {
+        self.0.serialize(s)
+    }
+}
+#[cfg(feature = "serde")]
+impl<'de, S: ColorSpace> serde::Deserialize<'de> for Color<S>
+where
+    S::Storage: serde::Deserialize<'de>,
+{
+    fn deserialize<De: serde::Deserializer<'de>>(d: De) -> Result<Self, De::Error> {
+        S::Storage::deserialize(d).map(Self::from_storage)
+    }
+}
