@@ -36,6 +36,7 @@ mod value;
 mod affine;
 mod angle;
 mod clip;
+mod color;
 mod dir;
 mod frame;
 mod mat3;
@@ -53,6 +54,11 @@ mod vector;
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
+pub use color::{
+    Color, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
+    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba, srgb, srgb_decode,
+    srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+};
 pub use dir::Dir3;
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
 pub use mat3::Mat3;
@@ -77,5 +83,8 @@ pub mod prelude {
         Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
         Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads,
         turns,
+    };
+    pub use crate::{
+        Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,
     };
 }
