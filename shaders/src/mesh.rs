@@ -1,6 +1,6 @@
 //! Indexed triangle meshes with typed vertex attributes.
 
-mod generate;
+pub mod generate;
 mod obj;
 
 use std::sync::atomic::{AtomicU64, Ordering};

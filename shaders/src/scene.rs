@@ -1,0 +1,400 @@
+//! The scene description both backends render: plain data, built in a few
+//! lines, validated once.
+
+use std::sync::Arc;
+
+use typed_math::{
+    Angle, Clip, Color, Dir3, LinearRgb, LinearRgba, Mat4, Model, Point3, Vec3, View, World,
+};
+
+use crate::error::SceneError;
+use crate::layout::GpuNormalMatrix;
+use crate::mesh::Mesh;
+use crate::texture::Texture;
+use crate::uniforms::{
+    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
+};
+
+/// How a camera maps view space to clip space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Projection {
+    /// Perspective with a vertical field of view.
+    Perspective {
+        /// Vertical field of view, in (0°, 180°).
+        fov_y: Angle,
+        /// Distance of the near plane (> 0).
+        near: f32,
+        /// Distance of the far plane (> near).
+        far: f32,
+    },
+    /// Orthographic: a box `height` tall, as wide as the aspect ratio says.
+    Orthographic {
+        /// Height of the view box in world units.
+        height: f32,
+        /// Distance of the near plane.
+        near: f32,
+        /// Distance of the far plane (> near).
+        far: f32,
+    },
+}
+
+/// A camera: where it is, how it projects, and the image size it renders.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// World → view transform.
+    pub view: Mat4<World, View>,
+    /// Camera position in world space (where specular highlights are seen
+    /// from).
+    pub position: Point3<World>,
+    /// View → clip projection parameters.
+    pub projection: Projection,
+    /// Image width in pixels.
+    pub width: u32,
+    /// Image height in pixels.
+    pub height: u32,
+}
+
+impl Camera {
+    /// A perspective camera at `eye` looking at `target`, +y up.
+    ///
+    /// ```
+    /// use shaders::Camera;
+    /// use typed_math::{degs, Point3};
+    /// let cam = Camera::look_at(Point3::new(0.0, 0.0, 3.0), Point3::ORIGIN, degs(60.0), 64, 48).unwrap();
+    /// assert!(cam.world_to_clip().is_ok());
+    /// assert!(Camera::look_at(Point3::ORIGIN, Point3::ORIGIN, degs(60.0), 64, 48).is_err());
+    /// ```
+    pub fn look_at(
+        eye: Point3<World>,
+        target: Point3<World>,
+        fov_y: Angle,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, SceneError> {
+        let view = Mat4::look_at(eye, target, Vec3::Y).ok_or_else(|| {
+            SceneError::InvalidCamera(format!(
+                "cannot look from {eye:?} at {target:?} with +y up (same point, vertical view or not finite)"
+            ))
+        })?;
+        let camera = Self {
+            view,
+            position: eye,
+            projection: Projection::Perspective { fov_y, near: 0.1, far: 100.0 },
+            width,
+            height,
+        };
+        camera.world_to_clip()?;
+        Ok(camera)
+    }
+
+    /// The same camera with other near and far planes.
+    pub fn with_depth_range(mut self, near: f32, far: f32) -> Self {
+        match &mut self.projection {
+            Projection::Perspective { near: n, far: f, .. } | Projection::Orthographic { near: n, far: f, .. } => {
+                (*n, *f) = (near, far);
+            }
+        }
+        self
+    }
+
+    /// Width / height.
+    pub fn aspect(&self) -> f32 {
+        self.width as f32 / self.height as f32
+    }
+
+    /// The projection matrix, checked.
+    pub fn view_to_clip(&self) -> Result<Mat4<View, Clip>, SceneError> {
+        if self.width == 0 || self.height == 0 {
+            return Err(SceneError::EmptyViewport { width: self.width, height: self.height });
+        }
+        let aspect = self.aspect();
+        match self.projection {
+            Projection::Perspective { fov_y, near, far } => Mat4::perspective(fov_y, aspect, near, far)
+                .ok_or_else(|| {
+                    SceneError::InvalidCamera(format!(
+                        "perspective needs 0° < fov < 180° and 0 < near < far (got fov {fov_y:?}, near {near}, far {far})"
+                    ))
+                }),
+            Projection::Orthographic { height, near, far } => {
+                let (h, w) = (0.5 * height, 0.5 * height * aspect);
+                Mat4::orthographic(-w, w, -h, h, near, far).filter(|_| height > 0.0).ok_or_else(|| {
+                    SceneError::InvalidCamera(format!(
+                        "orthographic needs height > 0 and near < far (got height {height}, near {near}, far {far})"
+                    ))
+                })
+            }
+        }
+    }
+
+    /// World → clip: projection after view.
+    pub fn world_to_clip(&self) -> Result<Mat4<World, Clip>, SceneError> {
+        if !self.view.is_finite() || !self.position.is_finite() {
+            return Err(SceneError::InvalidCamera("view transform is not finite".into()));
+        }
+        Ok(self.view.then(self.view_to_clip()?))
+    }
+}
+
+/// A light source in world space. Colours are linear; `intensity` scales
+/// them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Light {
+    /// Parallel light from infinitely far away (the sun).
+    Directional {
+        /// The direction the light travels.
+        direction: Dir3<World>,
+        /// Linear colour.
+        color: Color<LinearRgb>,
+        /// Scale of `color`.
+        intensity: f32,
+    },
+    /// Light radiating from a point, falling off as `1 / (1 + d²)`.
+    Point {
+        /// Where the light is.
+        position: Point3<World>,
+        /// Linear colour.
+        color: Color<LinearRgb>,
+        /// Scale of `color`.
+        intensity: f32,
+    },
+}
+
+impl Light {
+    fn uniform(&self) -> LightUniform {
+        match *self {
+            Light::Directional { direction, color, intensity } => LightUniform {
+                position: Point3::ORIGIN,
+                kind: LIGHT_DIRECTIONAL,
+                to_light: -direction.to_vec(),
+                intensity,
+                color,
+                _pad: 0.0,
+            },
+            Light::Point { position, color, intensity } => LightUniform {
+                position,
+                kind: LIGHT_POINT,
+                to_light: Vec3::ZERO,
+                intensity,
+                color,
+                _pad: 0.0,
+            },
+        }
+    }
+    fn is_valid(&self) -> bool {
+        let (color, intensity, pos_ok) = match *self {
+            Light::Directional { color, intensity, direction } => (color, intensity, direction.is_finite()),
+            Light::Point { color, intensity, position } => (color, intensity, position.is_finite()),
+        };
+        let c = color.to_array();
+        pos_ok && intensity.is_finite() && intensity >= 0.0 && c.iter().all(|v| v.is_finite() && *v >= 0.0)
+    }
+}
+
+/// Which shading model draws a material. Formulas in [`crate::shading`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Shading {
+    /// Base colour × vertex colour, no lighting.
+    Unlit,
+    /// Diffuse (Lambert) lighting of base colour × vertex colour.
+    Lambert,
+    /// Lambert plus Blinn–Phong specular highlights.
+    BlinnPhong,
+    /// Lambert lighting of the texture colour × base colour.
+    Textured,
+    /// The world-space normal as a colour (`n · 0.5 + 0.5`).
+    Normals,
+    /// Fragment depth in [0, 1] as grey.
+    Depth,
+}
+
+impl Shading {
+    /// Every shading model, for iteration in tests and pipeline caches.
+    pub const ALL: [Shading; 6] =
+        [Self::Unlit, Self::Lambert, Self::BlinnPhong, Self::Textured, Self::Normals, Self::Depth];
+}
+
+/// How a fragment's colour combines with the colour already in the target,
+/// in linear space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Blend {
+    /// Overwrite.
+    #[default]
+    Replace,
+    /// Straight-alpha "over": `src · a + dst · (1 − a)`.
+    AlphaOver,
+    /// `src · a + dst`.
+    Additive,
+}
+
+/// The surface properties of an instance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    /// The shading model.
+    pub shading: Shading,
+    /// Base colour (linear, straight alpha).
+    pub base_color: Color<LinearRgba>,
+    /// Specular colour for Blinn–Phong.
+    pub specular: Color<LinearRgb>,
+    /// Blinn–Phong exponent.
+    pub shininess: f32,
+    /// Albedo texture for [`Shading::Textured`].
+    pub texture: Option<Arc<Texture>>,
+    /// Blending with what is already drawn.
+    pub blend: Blend,
+}
+
+impl Material {
+    /// A material of `shading` with base colour `color` and defaults
+    /// elsewhere (white specular, shininess 32, no texture, no blending).
+    pub fn new(shading: Shading, color: Color<LinearRgba>) -> Self {
+        Self {
+            shading,
+            base_color: color,
+            specular: Color::<LinearRgb>::WHITE,
+            shininess: 32.0,
+            texture: None,
+            blend: Blend::Replace,
+        }
+    }
+    /// A textured material.
+    pub fn textured(texture: Arc<Texture>) -> Self {
+        Self { texture: Some(texture), ..Self::new(Shading::Textured, Color::<LinearRgba>::WHITE) }
+    }
+    /// The same material with another blend mode.
+    pub fn with_blend(mut self, blend: Blend) -> Self {
+        self.blend = blend;
+        self
+    }
+}
+
+/// One placed copy of a mesh.
+#[derive(Clone, Debug)]
+pub struct Instance {
+    /// The geometry, shared between instances and frames.
+    pub mesh: Arc<Mesh>,
+    /// Model → world placement.
+    pub transform: Mat4<Model, World>,
+    /// Surface properties.
+    pub material: Material,
+}
+
+/// Everything needed to render one image.
+///
+/// ```
+/// use std::sync::Arc;
+/// use shaders::{generate, Camera, Instance, Light, Material, Scene, Shading};
+/// use typed_math::{degs, Color, Dir3, LinearRgb, LinearRgba, Mat4, Point3, Vec3};
+///
+/// let mut scene = Scene::new(Camera::look_at(Point3::new(0.0, 1.0, 4.0), Point3::ORIGIN, degs(45.0), 320, 240).unwrap());
+/// scene.add_light(Light::Directional {
+///     direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).unwrap(),
+///     color: Color::<LinearRgb>::WHITE,
+///     intensity: 1.0,
+/// });
+/// scene.add(Instance {
+///     mesh: Arc::new(generate::uv_sphere(1.0, 32, 16).unwrap()),
+///     transform: Mat4::IDENTITY,
+///     material: Material::new(Shading::Lambert, Color::<LinearRgba>::new(0.8, 0.2, 0.2, 1.0)),
+/// });
+/// assert!(scene.validate().is_ok());
+/// ```
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// The camera.
+    pub camera: Camera,
+    /// The objects, drawn in order.
+    pub instances: Vec<Instance>,
+    /// At most [`MAX_LIGHTS`] lights.
+    pub lights: Vec<Light>,
+    /// Ambient light added to every lit surface.
+    pub ambient: Color<LinearRgb>,
+    /// The colour the image is cleared to (linear, straight alpha).
+    pub clear_color: Color<LinearRgba>,
+}
+
+impl Scene {
+    /// An empty scene seen by `camera`: no lights, dim ambient light, black
+    /// opaque background.
+    pub fn new(camera: Camera) -> Self {
+        Self {
+            camera,
+            instances: Vec::new(),
+            lights: Vec::new(),
+            ambient: Color::<LinearRgb>::new(0.05, 0.05, 0.05),
+            clear_color: Color::<LinearRgba>::new(0.0, 0.0, 0.0, 1.0),
+        }
+    }
+    /// Adds an instance.
+    pub fn add(&mut self, instance: Instance) -> &mut Self {
+        self.instances.push(instance);
+        self
+    }
+    /// Adds a light.
+    pub fn add_light(&mut self, light: Light) -> &mut Self {
+        self.lights.push(light);
+        self
+    }
+
+    /// Checks everything a backend relies on.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        self.camera.world_to_clip()?;
+        if self.lights.len() > MAX_LIGHTS {
+            return Err(SceneError::TooManyLights { count: self.lights.len(), max: MAX_LIGHTS });
+        }
+        if let Some(light) = self.lights.iter().position(|l| !l.is_valid()) {
+            return Err(SceneError::InvalidLight { light });
+        }
+        for (i, inst) in self.instances.iter().enumerate() {
+            if inst.transform.normal_matrix().is_none() || !inst.transform.is_finite() {
+                return Err(SceneError::InvalidTransform { instance: i });
+            }
+            if inst.material.shading == Shading::Textured && inst.material.texture.is_none() {
+                return Err(SceneError::MissingTexture { instance: i });
+            }
+        }
+        Ok(())
+    }
+
+    /// The per-frame uniforms (validates the scene).
+    pub fn frame_uniforms(&self) -> Result<FrameUniforms, SceneError> {
+        self.validate()?;
+        let mut lights = [<LightUniform as bytemuck::Zeroable>::zeroed(); MAX_LIGHTS];
+        for (slot, light) in lights.iter_mut().zip(&self.lights) {
+            *slot = light.uniform();
+        }
+        Ok(FrameUniforms {
+            world_to_clip: self.camera.world_to_clip()?,
+            camera_position: self.camera.position,
+            light_count: self.lights.len() as u32,
+            ambient: self.ambient,
+            _pad: 0.0,
+            lights,
+        })
+    }
+
+    /// The uniforms of every instance under `world_to_clip`, in order.
+    pub fn instance_uniforms(
+        &self,
+        world_to_clip: Mat4<World, Clip>,
+    ) -> Result<Vec<InstanceUniforms>, SceneError> {
+        self.instances
+            .iter()
+            .enumerate()
+            .map(|(index, inst)| {
+                let normal = inst
+                    .transform
+                    .normal_matrix()
+                    .ok_or(SceneError::InvalidTransform { instance: index })?;
+                let m = &inst.material;
+                Ok(InstanceUniforms {
+                    model_to_clip: inst.transform.then(world_to_clip),
+                    model_to_world: inst.transform,
+                    normal_matrix: GpuNormalMatrix::from(normal),
+                    base_color: m.base_color,
+                    specular: m.specular,
+                    shininess: m.shininess,
+                })
+            })
+            .collect()
+    }
+}

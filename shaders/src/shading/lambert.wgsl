@@ -1,0 +1,8 @@
+// Lambert: albedo × (ambient + Σ radiance · max(n·l, 0)).
+@fragment
+fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+    let albedo = instance.base_color * in.color;
+    let n = safe_normalize(in.world_normal);
+    let light = light_surface(in.world_position, n, false);
+    return vec4<f32>(albedo.rgb * (frame.ambient + light.diffuse), albedo.a);
+}
