@@ -33,9 +33,6 @@ wgsl_scalar_types! {
     f32 => "f32",
     u32 => "u32",
     i32 => "i32",
-    [f32; 2] => "vec2<f32>",
-    [f32; 3] => "vec3<f32>",
-    [f32; 4] => "vec4<f32>",
     glam::Vec2 => "vec2<f32>",
     glam::Vec3 => "vec3<f32>",
     glam::Vec4 => "vec4<f32>",
@@ -81,7 +78,6 @@ where
 /// A normal matrix laid out as WGSL's `mat3x3<f32>`: three columns, each
 /// padded to 16 bytes.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GpuNormalMatrix<S, D> {
     columns: [[f32; 4]; 3],
     frames: core::marker::PhantomData<fn() -> (S, D)>,
@@ -92,6 +88,23 @@ pub struct GpuNormalMatrix<S, D> {
 unsafe impl<S: 'static, D: 'static> bytemuck::Zeroable for GpuNormalMatrix<S, D> {}
 // SAFETY: as above; `PhantomData<fn() -> (S, D)>` is `Copy + 'static`.
 unsafe impl<S: 'static, D: 'static> bytemuck::Pod for GpuNormalMatrix<S, D> {}
+
+impl<S, D> Clone for GpuNormalMatrix<S, D> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S, D> Copy for GpuNormalMatrix<S, D> {}
+impl<S, D> PartialEq for GpuNormalMatrix<S, D> {
+    fn eq(&self, other: &Self) -> bool {
+        self.columns == other.columns
+    }
+}
+impl<S, D> core::fmt::Debug for GpuNormalMatrix<S, D> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("GpuNormalMatrix").field("columns", &self.columns).finish()
+    }
+}
 
 impl<S, D> From<NormalMatrix<S, D>> for GpuNormalMatrix<S, D> {
     fn from(m: NormalMatrix<S, D>) -> Self {
@@ -197,17 +210,16 @@ macro_rules! wgsl_vertex {
         impl $crate::layout::WgslStruct for $name {
             const NAME: &'static str = stringify!($name);
             fn members() -> Vec<$crate::layout::WgslMember> {
-                let mut location = 0u32;
-                vec![$({
-                    let m = $crate::layout::WgslMember {
-                        name: stringify!($field),
-                        wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
-                        offset: core::mem::offset_of!($name, $field),
-                        location: Some(location),
-                    };
-                    location += 1;
-                    m
-                }),*]
+                let mut members = vec![$($crate::layout::WgslMember {
+                    name: stringify!($field),
+                    wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
+                    offset: core::mem::offset_of!($name, $field),
+                    location: None,
+                }),*];
+                for (location, m) in members.iter_mut().enumerate() {
+                    m.location = Some(location as u32);
+                }
+                members
             }
         }
         impl $crate::layout::VertexLayout for $name {}

@@ -23,7 +23,7 @@ pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError};
 pub use image::Image;
 pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, smooth_normals};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};
-pub use texture::{AddressMode, FilterMode, Texture};
+pub use texture::{AddressMode, FilterMode, Texture, TextureId};
 pub use uniforms::{FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, Vertex};
 
 typed_math::frame! {

@@ -227,7 +227,7 @@ pub enum Blend {
 }
 
 /// The surface properties of an instance.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Material {
     /// The shading model.
     pub shading: Shading,

@@ -1,0 +1,125 @@
+//! Textures with sampler settings, and the CPU sampler that matches a GPU
+//! sampler on an `Rgba8UnormSrgb` texture.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use typed_math::{Color, LinearRgba, Point2};
+
+use crate::image::Image;
+use crate::Uv;
+
+/// How texels are combined between texel centres.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum FilterMode {
+    /// The texel whose square contains the sample point.
+    Nearest,
+    /// Bilinear interpolation between the four nearest texel centres
+    /// (centres at `(i + 0.5) / size`), in linear light.
+    #[default]
+    Bilinear,
+}
+
+/// What texture coordinates outside [0, 1] address.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum AddressMode {
+    /// The texture tiles.
+    #[default]
+    Repeat,
+    /// The edge texels extend outwards.
+    ClampToEdge,
+}
+
+/// A process-unique identity of a texture's contents, for GPU caches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TextureId(u64);
+
+impl TextureId {
+    fn next() -> Self {
+        static NEXT: AtomicU64 = AtomicU64::new(1);
+        Self(NEXT.fetch_add(1, Ordering::Relaxed))
+    }
+}
+
+/// An sRGB-encoded image with sampler settings. Texel (0, 0) is the
+/// top-left of the image; `uv` (0, 0) is its top-left corner.
+///
+/// ```
+/// use shaders::{AddressMode, FilterMode, Image, Texture};
+/// use typed_math::{Color, Point2, Srgba8};
+/// let mut img = Image::new(2, 1, Color::<Srgba8>::new(0, 0, 0, 255)).unwrap();
+/// *img.pixel_mut(1, 0).unwrap() = Color::<Srgba8>::new(255, 255, 255, 255);
+/// let tex = Texture::new(img, FilterMode::Bilinear, AddressMode::ClampToEdge);
+/// // Halfway between the two texel centres: half the *linear* light.
+/// let mid = tex.sample(Point2::new(0.5, 0.5));
+/// assert!((mid.r() - 0.5).abs() < 1e-6);
+/// ```
+#[derive(Debug)]
+pub struct Texture {
+    id: TextureId,
+    image: Image,
+    linear: Vec<glam::Vec4>,
+    /// Filtering.
+    pub filter: FilterMode,
+    /// Addressing outside [0, 1].
+    pub address: AddressMode,
+}
+
+impl Clone for Texture {
+    fn clone(&self) -> Self {
+        Self {
+            id: TextureId::next(),
+            image: self.image.clone(),
+            linear: self.linear.clone(),
+            filter: self.filter,
+            address: self.address,
+        }
+    }
+}
+
+impl Texture {
+    /// A texture of `image` sampled with `filter` and `address`.
+    pub fn new(image: Image, filter: FilterMode, address: AddressMode) -> Self {
+        let linear = image.pixels().iter().map(|p| p.to_linear().to_glam()).collect();
+        Self { id: TextureId::next(), image, linear, filter, address }
+    }
+
+    /// Identity of the texture's contents.
+    pub fn id(&self) -> TextureId {
+        self.id
+    }
+    /// The encoded texels.
+    pub fn image(&self) -> &Image {
+        &self.image
+    }
+
+    /// Samples at `uv`, returning linear colour (as a GPU does for an
+    /// `*Srgb` texture: decode, then filter). Non-finite coordinates sample
+    /// texel (0, 0) after addressing; never panics.
+    pub fn sample(&self, uv: Point2<Uv>) -> Color<LinearRgba> {
+        let (w, h) = (self.image.width() as i64, self.image.height() as i64);
+        let x = uv.x() * w as f32;
+        let y = uv.y() * h as f32;
+        let c = match self.filter {
+            FilterMode::Nearest => self.texel(x.floor() as i64, y.floor() as i64),
+            FilterMode::Bilinear => {
+                let (x, y) = (x - 0.5, y - 0.5);
+                let (x0, y0) = (x.floor(), y.floor());
+                let (fx, fy) = (x - x0, y - y0);
+                let (i, j) = (x0 as i64, y0 as i64);
+                let top = self.texel(i, j).lerp(self.texel(i + 1, j), fx);
+                let bottom = self.texel(i, j + 1).lerp(self.texel(i + 1, j + 1), fx);
+                top.lerp(bottom, fy)
+            }
+        };
+        Color::<LinearRgba>::from_glam(c)
+    }
+
+    fn texel(&self, i: i64, j: i64) -> glam::Vec4 {
+        let (w, h) = (self.image.width() as i64, self.image.height() as i64);
+        let (i, j) = match self.address {
+            AddressMode::Repeat => (i.rem_euclid(w), j.rem_euclid(h)),
+            AddressMode::ClampToEdge => (i.clamp(0, w - 1), j.clamp(0, h - 1)),
+        };
+        self.linear[(j * w + i) as usize]
+    }
+}
