@@ -102,3 +102,12 @@ impl<S, D> Transform<Vec3<S>> for Mat3<S, D> {
         Vec3::from_glam(self.0 * v.0)
     }
 }
+
+/// Composition, glam-style: `b * a` applies `a` first.
+impl<R, S, D> Transform<Mat3<R, S>> for Mat3<S, D> {
+    type Output = Mat3<R, D>;
+    #[inline(always)]
+    fn transform(&self, first: Mat3<R, S>) -> Mat3<R, D> {
+        self.compose(first)
+    }
+}

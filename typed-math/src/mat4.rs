@@ -272,3 +272,12 @@ impl<S> Transform<Point3<S>> for Mat4<S, Clip> {
         ClipPoint::from_glam(self.0 * p.0.extend(1.0))
     }
 }
+
+/// Composition, glam-style: `b * a` applies `a` first.
+impl<R, S, D> Transform<Mat4<R, S>> for Mat4<S, D> {
+    type Output = Mat4<R, D>;
+    #[inline(always)]
+    fn transform(&self, first: Mat4<R, S>) -> Mat4<R, D> {
+        self.compose(first)
+    }
+}

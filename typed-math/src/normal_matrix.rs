@@ -35,3 +35,12 @@ impl<S, D> Transform<Normal3<S>> for NormalMatrix<S, D> {
         Normal3::from_glam(self.0 * n.0)
     }
 }
+
+/// Composition, glam-style: `b * a` applies `a` first.
+impl<R, S, D> Transform<NormalMatrix<R, S>> for NormalMatrix<S, D> {
+    type Output = NormalMatrix<R, D>;
+    #[inline(always)]
+    fn transform(&self, first: NormalMatrix<R, S>) -> NormalMatrix<R, D> {
+        self.compose(first)
+    }
+}

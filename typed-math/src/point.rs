@@ -1,7 +1,7 @@
 //! Positions: affine points with a frame.
 
 use core::marker::PhantomData;
-use core::ops::{Add, AddAssign, Mul, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, Mul, Sub, SubAssign};
 
 use crate::value::impl_tagged_value;
 use crate::{Affine, Vec2, Vec3};
@@ -44,13 +44,19 @@ pub trait PointOffset<P>: Copy {
 }
 
 /// Never implemented: it exists to explain why a point cannot be scaled.
+///
+/// `S: ScalePoint<P>` would mean "the scalar `S` scales the point type `P`".
+/// The bound sits on the scalar rather than on the point so that `p * 2.0`,
+/// `2.0 * p` and `p / 2.0` all report this trait's message (a bound on the
+/// left operand of an operator is reported by rustc as a bare E0369).
 #[diagnostic::on_unimplemented(
-    message = "cannot scale `{Self}` by `{S}`",
+    message = "cannot scale the point `{P}` by `{Self}`",
     label = "points cannot be scaled",
     note = "scaling a point depends on the origin: scale the vector from an origin \
-            (`origin + (p - origin) * s`), or apply a scale transform (`Mat4::scale`)"
+            (`origin + (p - origin) * s`), or apply a scale transform (`Mat4::scale`)",
+    note = "to average points use `lerp`, `barycentric` or `affine_combination`"
 )]
-pub trait ScalePoint<S> {}
+pub trait ScalePoint<P> {}
 
 macro_rules! point_ops {
     ($point:ident, $vec:ident) => {
@@ -107,10 +113,28 @@ macro_rules! point_ops {
         }
         impl<F, S> Mul<S> for $point<F>
         where
-            $point<F>: ScalePoint<S>,
+            S: ScalePoint<$point<F>>,
         {
             type Output = Self;
             fn mul(self, _: S) -> Self {
+                unreachable!("ScalePoint has no implementations")
+            }
+        }
+        impl<F> Mul<$point<F>> for f32
+        where
+            f32: ScalePoint<$point<F>>,
+        {
+            type Output = $point<F>;
+            fn mul(self, _: $point<F>) -> $point<F> {
+                unreachable!("ScalePoint has no implementations")
+            }
+        }
+        impl<F, S> Div<S> for $point<F>
+        where
+            S: ScalePoint<$point<F>>,
+        {
+            type Output = Self;
+            fn div(self, _: S) -> Self {
                 unreachable!("ScalePoint has no implementations")
             }
         }

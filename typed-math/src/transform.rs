@@ -42,6 +42,11 @@ macro_rules! mul_via_transform {
 
 /// Implements the common surface of a `#[repr(transparent)]` two-frame
 /// matrix wrapper `$ty<S, D>(glam matrix, PhantomData<fn() -> (S, D)>)`.
+///
+/// The composition impl (`Transform<$ty<R, S>> for $ty<S, D>`) is written
+/// out next to each type instead: rustc lists the candidate impls of
+/// [`Transform`] when one is missing, and a macro-generated impl shows up
+/// there as `$ty<S, D>` plus a macro-backtrace note.
 macro_rules! impl_tagged_matrix {
     ($ty:ident, $glam:ty) => {
         impl<S, D> Clone for $ty<S, D> {
@@ -125,14 +130,6 @@ macro_rules! impl_tagged_matrix {
             #[inline]
             pub fn abs_diff_eq(&self, other: &Self, max_abs_diff: f32) -> bool {
                 self.0.abs_diff_eq(other.0, max_abs_diff)
-            }
-        }
-        impl<R, S, D> $crate::Transform<$ty<R, S>> for $ty<S, D> {
-            type Output = $ty<R, D>;
-            /// Composition, glam-style: `b * a` applies `a` first.
-            #[inline(always)]
-            fn transform(&self, first: $ty<R, S>) -> $ty<R, D> {
-                self.compose(first)
             }
         }
         $crate::transform::mul_via_transform!($ty);

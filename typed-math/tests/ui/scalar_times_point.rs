@@ -5,4 +5,5 @@ fn main() {
     let p = Point3::<World>::new(1.0, 2.0, 3.0);
     let _left = 2.0 * p;
     let _right = p * 2.0;
+    let _halved = p / 2.0;
 }
