@@ -92,6 +92,8 @@ pub const AFFINE_WEIGHT_TOLERANCE: f32 = 1e-5;
 /// assert_eq!(affine_combination(&p, &[0.75, 0.25]), Some(Point3::new(1.0, 0.0, 0.0)));
 /// assert_eq!(affine_combination(&p, &[1.0, 1.0]), None);
 /// ```
+// `!(x <= tol)` also rejects a NaN weight sum.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn affine_combination<T: Affine>(points: &[T], weights: &[f32]) -> Option<T> {
     let (&first, rest) = points.split_first()?;
     if points.len() != weights.len() {

@@ -78,6 +78,8 @@ impl<S, D> Mat3<S, D> {
     /// The inverse map `D → S`, or `None` if the matrix is singular or not
     /// finite.
     #[inline]
+    // `!(|det| >= min)` also rejects a NaN determinant.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat3<D, S>> {
         let det = self.0.determinant();
         if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {

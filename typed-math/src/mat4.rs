@@ -145,6 +145,8 @@ impl<S, D> Mat4<S, D> {
     /// assert!(Mat4::<Model, World>::scale(1.0, 0.0, 1.0).try_inverse().is_none());
     /// ```
     #[inline]
+    // `!(|det| >= min)` also rejects a NaN determinant.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
         let det = self.0.determinant();
         if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {

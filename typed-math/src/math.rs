@@ -1,6 +1,7 @@
 //! Scalar functions that `core` lacks: `std` when available, `libm` otherwise.
 
 #[cfg(feature = "std")]
+#[allow(dead_code)] // not every function has a caller in every module set
 mod imp {
     #[inline]
     pub fn sin(x: f32) -> f32 {

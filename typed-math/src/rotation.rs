@@ -262,6 +262,7 @@ impl<F> Orientation<F> {
 impl<F> Add<Rotation<F>> for Orientation<F> {
     type Output = Self;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn add(self, r: Rotation<F>) -> Self {
         Self((r.0 * self.0).normalize(), PhantomData)
     }
@@ -270,6 +271,7 @@ impl<F> Add<Rotation<F>> for Orientation<F> {
 impl<F> Sub for Orientation<F> {
     type Output = Rotation<F>;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn sub(self, other: Self) -> Rotation<F> {
         Rotation((self.0 * other.0.conjugate()).normalize(), PhantomData)
     }
