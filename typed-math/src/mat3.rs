@@ -78,6 +78,8 @@ impl<S, D> Mat3<S, D> {
     /// The inverse map `D → S`, or `None` if the matrix is singular or not
     /// finite.
     #[inline]
+    // `!(|det| >= min)` also rejects a NaN determinant.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat3<D, S>> {
         let det = self.0.determinant();
         if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {
@@ -100,5 +102,14 @@ impl<S, D> Transform<Vec3<S>> for Mat3<S, D> {
     #[inline(always)]
     fn transform(&self, v: Vec3<S>) -> Vec3<D> {
         Vec3::from_glam(self.0 * v.0)
+    }
+}
+
+/// Composition, glam-style: `b * a` applies `a` first.
+impl<R, S, D> Transform<Mat3<R, S>> for Mat3<S, D> {
+    type Output = Mat3<R, D>;
+    #[inline(always)]
+    fn transform(&self, first: Mat3<R, S>) -> Mat3<R, D> {
+        self.compose(first)
     }
 }
