@@ -42,6 +42,13 @@ mod normal;
 mod point;
 mod vector;
 
+mod aabb;
+mod plane;
+mod ray;
+mod sphere;
+mod spline;
+mod triangle;
+
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
@@ -51,11 +58,19 @@ pub use normal::Normal3;
 pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
 pub use vector::{Vec2, Vec3};
 
+pub use aabb::{Aabb, AabbHit};
+pub use plane::Plane;
+pub use ray::{Hit, Ray};
+pub use sphere::Sphere;
+pub use spline::{BSpline, CatmullRom, CatmullRomSpline, CubicBezier, Curve, Hermite};
+pub use triangle::{Culling, Triangle, TriangleHit};
+
 /// Re-export of the glam version this crate wraps, for the escape hatches.
 pub use glam;
 
 /// Everything a typical user needs, in one import.
 pub mod prelude {
+    pub use crate::{Aabb, Culling, Curve, Hit, Plane, Ray, Sphere, Triangle};
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, Frame, Linear, Model, Ndc, Normal3,
         Point2, Point3, Screen, Vec2, Vec3, View, World, barycentric, degs, lerp, rads, turns,

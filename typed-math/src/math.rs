@@ -1,6 +1,8 @@
 //! Scalar functions that `core` lacks: `std` when available, `libm` otherwise.
 
 #[cfg(feature = "std")]
+// Each function is used by some module, but not necessarily in every build.
+#[allow(dead_code)]
 mod imp {
     #[inline]
     pub fn sin(x: f32) -> f32 {
@@ -45,6 +47,7 @@ mod imp {
 }
 
 #[cfg(not(feature = "std"))]
+#[allow(unused_imports)]
 mod imp {
     pub use libm::{acosf as acos, asinf as asin, atan2f as atan2, cosf as cos};
     pub use libm::{

@@ -1,0 +1,225 @@
+//! Triangles and Möller–Trumbore ray–triangle intersection.
+
+use crate::ray::impl_geometry_value;
+use crate::{Aabb, Dir3, Hit, Plane, Point3, Ray, Vec3};
+
+/// A triangle in frame `F`, wound counter-clockwise when seen from the side
+/// its [`normal`](Triangle::normal) points to.
+///
+/// A triangle whose vertices are (nearly) collinear or coincide is
+/// degenerate: it has no normal, no barycentric coordinates and is never hit.
+///
+/// ```
+/// use typed_math::{Dir3, Point3, Triangle, World};
+/// let tri = Triangle::new(
+///     Point3::<World>::new(0.0, 0.0, 0.0),
+///     Point3::new(2.0, 0.0, 0.0),
+///     Point3::new(0.0, 2.0, 0.0),
+/// );
+/// assert_eq!(tri.normal(), Some(Dir3::Z));
+/// assert_eq!(tri.area(), 2.0);
+/// assert_eq!(tri.barycentric(Point3::new(1.0, 0.5, 0.0)), Some((0.5, 0.25)));
+/// assert_eq!(tri.point_at(0.5, 0.25), Point3::new(1.0, 0.5, 0.0));
+/// ```
+pub struct Triangle<F> {
+    /// The corners `a, b, c`, in winding order.
+    pub vertices: [Point3<F>; 3],
+}
+
+impl_geometry_value!(Triangle { vertices });
+
+/// Smallest `sin²` of the angle between the two edges at `a` for a triangle
+/// to count as non-degenerate. Below it the normal's direction is dominated
+/// by rounding error.
+const DEGENERATE_SIN2: f32 = 1e-12;
+
+impl<F> Triangle<F> {
+    /// The triangle with corners `a, b, c`.
+    #[inline(always)]
+    pub const fn new(a: Point3<F>, b: Point3<F>, c: Point3<F>) -> Self {
+        Self {
+            vertices: [a, b, c],
+        }
+    }
+
+    /// The edges `b - a`, `c - a`, and their cross product (twice the area
+    /// along the normal), or `None` if the triangle is degenerate or not
+    /// finite.
+    #[inline]
+    fn frame(&self) -> Option<(Vec3<F>, Vec3<F>, Vec3<F>)> {
+        let [a, b, c] = self.vertices;
+        let (e1, e2) = (b - a, c - a);
+        let n = e1.cross(e2);
+        let n2 = n.length_squared();
+        let scale = e1.length_squared() * e2.length_squared();
+        // `!(... > ...)` also rejects NaN; an infinite `scale` means the
+        // edges overflowed and nothing below could be trusted.
+        if !(n2 > DEGENERATE_SIN2 * scale && scale < f32::INFINITY) {
+            return None;
+        }
+        Some((e1, e2, n))
+    }
+
+    /// The unit normal by the right-hand rule, `(b - a) × (c - a)`
+    /// normalized; `None` if the triangle is degenerate.
+    #[inline]
+    pub fn normal(&self) -> Option<Dir3<F>> {
+        let (_, _, n) = self.frame()?;
+        Dir3::new(n)
+    }
+
+    /// The plane the triangle lies in, oriented like [`normal`](Self::normal).
+    #[inline]
+    pub fn plane(&self) -> Option<Plane<F>> {
+        Some(Plane::from_point_normal(self.vertices[0], self.normal()?))
+    }
+
+    /// The area; zero for a degenerate triangle.
+    #[inline]
+    pub fn area(&self) -> f32 {
+        let [a, b, c] = self.vertices;
+        0.5 * (b - a).cross(c - a).length()
+    }
+
+    /// The centre of mass, the average of the three corners.
+    #[inline]
+    pub fn centroid(&self) -> Point3<F> {
+        self.point_at(1.0 / 3.0, 1.0 / 3.0)
+    }
+
+    /// The point with barycentric coordinates `(1 - u - v, u, v)`, i.e.
+    /// `a + u·(b - a) + v·(c - a)`; see [`barycentric`](crate::barycentric).
+    #[inline]
+    pub fn point_at(&self, u: f32, v: f32) -> Point3<F> {
+        let [a, b, c] = self.vertices;
+        crate::barycentric(a, b, c, u, v)
+    }
+
+    /// The barycentric coordinates `(u, v)` of `p` projected onto the
+    /// triangle's plane, in the convention of [`point_at`](Self::point_at):
+    /// the weight of `b` and of `c`; the weight of `a` is `1 - u - v`. The
+    /// point is inside the triangle when `u ≥ 0`, `v ≥ 0` and `u + v ≤ 1`.
+    /// `None` for a degenerate triangle or a non-finite result.
+    ///
+    /// Interpolate vertex attributes with the crate-level
+    /// [`barycentric`](crate::barycentric) and these `(u, v)`.
+    #[inline]
+    pub fn barycentric(&self, p: Point3<F>) -> Option<(f32, f32)> {
+        let (e1, e2, n) = self.frame()?;
+        let ap = p - self.vertices[0];
+        let inv = 1.0 / n.length_squared();
+        // ap = u·e1 + v·e2 (+ a normal part), so ap × e2 = u·n and
+        // e1 × ap = v·n.
+        let u = ap.cross(e2).dot(n) * inv;
+        let v = e1.cross(ap).dot(n) * inv;
+        (u.is_finite() && v.is_finite()).then_some((u, v))
+    }
+
+    /// The smallest axis-aligned box around the triangle.
+    #[inline]
+    pub fn aabb(&self) -> Aabb<F> {
+        Aabb::from_points(self.vertices)
+    }
+}
+
+/// A ray–triangle hit together with the barycentric coordinates of the hit
+/// point, which interpolate per-vertex attributes (normals, UVs, colours).
+///
+/// ```
+/// use typed_math::{barycentric, Culling, Dir3, Point3, Ray, Triangle, Vec3, World};
+/// let tri = Triangle::new(Point3::<World>::ORIGIN, Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0));
+/// let ray = Ray::new(Point3::new(0.25, 0.5, 1.0), Dir3::NEG_Z);
+/// let hit = ray.intersect_triangle(&tri, Culling::BackFaces).unwrap();
+/// assert_eq!((hit.u, hit.v), (0.25, 0.5));
+/// // Interpolate a per-vertex colour (a linear type) at the hit.
+/// let [ca, cb, cc] = [Vec3::<World>::X, Vec3::Y, Vec3::Z];
+/// assert_eq!(barycentric(ca, cb, cc, hit.u, hit.v), Vec3::new(0.25, 0.25, 0.5));
+/// ```
+pub struct TriangleHit<F> {
+    /// Where and at what distance the ray met the triangle, with the
+    /// triangle's geometric normal.
+    pub hit: Hit<F>,
+    /// Barycentric weight of the second vertex `b`.
+    pub u: f32,
+    /// Barycentric weight of the third vertex `c`.
+    pub v: f32,
+}
+
+impl_geometry_value!(TriangleHit { hit, u, v });
+
+/// Whether a ray–triangle test sees triangles from behind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Culling {
+    /// Both sides of a triangle are hit (glass, foliage, shadow rays through
+    /// open meshes).
+    DoubleSided,
+    /// Only front faces — counter-clockwise as seen from the ray origin —
+    /// are hit; closed meshes skip about half their triangles.
+    BackFaces,
+}
+
+/// Smallest `|cos|` of the angle between the ray and the triangle's plane
+/// normal for a hit; below it the ray runs (nearly) inside the plane.
+const PARALLEL_COS: f32 = 1e-7;
+
+impl<F> Ray<F> {
+    /// Möller–Trumbore ray–triangle intersection: the hit at `t ≥ 0` with
+    /// its barycentric coordinates, edges and corners included.
+    ///
+    /// `None` on a miss, a triangle behind the origin, a ray parallel to the
+    /// triangle's plane, a back face under [`Culling::BackFaces`], a
+    /// degenerate triangle, or NaN input. The hit normal is the geometric
+    /// normal [`Triangle::normal`], whichever side was hit.
+    ///
+    /// ```
+    /// use typed_math::{Culling, Dir3, Point3, Ray, Triangle, World};
+    /// let tri = Triangle::new(Point3::<World>::ORIGIN, Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0));
+    /// let from_below = Ray::new(Point3::new(0.2, 0.2, -1.0), Dir3::Z);
+    /// assert!(from_below.intersect_triangle(&tri, Culling::BackFaces).is_none());
+    /// let hit = from_below.intersect_triangle(&tri, Culling::DoubleSided).unwrap();
+    /// assert_eq!((hit.hit.t, hit.hit.normal), (1.0, Dir3::Z));
+    /// ```
+    pub fn intersect_triangle(
+        &self,
+        triangle: &Triangle<F>,
+        culling: Culling,
+    ) -> Option<TriangleHit<F>> {
+        let (e1, e2, n) = triangle.frame()?;
+        let d = self.dir.to_vec();
+        let p = d.cross(e2);
+        // det = e1 · (d × e2) = -d · n: positive for a front face.
+        let det = e1.dot(p);
+        let threshold = PARALLEL_COS * n.length();
+        let facing = match culling {
+            Culling::BackFaces => det > threshold,
+            Culling::DoubleSided => det.abs() > threshold,
+        };
+        if !facing {
+            return None;
+        }
+        let inv = 1.0 / det;
+        let s = self.origin - triangle.vertices[0];
+        let u = s.dot(p) * inv;
+        if !(0.0..=1.0).contains(&u) {
+            return None;
+        }
+        let q = s.cross(e1);
+        let v = d.dot(q) * inv;
+        if !(v >= 0.0 && u + v <= 1.0) {
+            return None;
+        }
+        let t = e2.dot(q) * inv;
+        if !(t >= 0.0 && t < f32::INFINITY) {
+            return None;
+        }
+        Some(TriangleHit {
+            hit: Hit {
+                t,
+                point: self.at(t),
+                normal: Dir3::new(n)?,
+            },
+            u,
+            v,
+        })
+    }
+}
