@@ -299,10 +299,11 @@ impl<T: Affine> Curve<T> for CatmullRom<T> {
 /// let pts = [(0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0)].map(|(x, y)| Point2::<Screen>::new(x, y));
 /// let path = CatmullRomSpline::new(&pts).unwrap();
 /// assert_eq!(path.segment_count(), 3);
-/// assert_eq!(path.eval(0.0), pts[0]);
-/// assert_eq!(path.eval(2.0), pts[2]);
-/// assert_eq!(path.eval(3.0), pts[3]);
-/// assert_eq!(path.eval(10.0), pts[3]); // clamped
+/// assert_eq!(path.eval(0.0), Some(pts[0]));
+/// assert_eq!(path.eval(2.0), Some(pts[2]));
+/// assert_eq!(path.eval(3.0), Some(pts[3]));
+/// assert_eq!(path.eval(10.0), Some(pts[3])); // clamped
+/// assert!(path.eval(f32::NAN).is_none());
 /// assert!(CatmullRomSpline::<Point2<Screen>>::new(&[]).is_none());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
