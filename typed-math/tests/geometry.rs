@@ -635,6 +635,20 @@ fn direction() -> impl Strategy<Value = Dir3<World>> {
         .prop_map(|(x, y, z)| dir(x, y, z))
 }
 
+fn vector() -> impl Strategy<Value = V> {
+    (coord(), coord(), coord()).prop_map(|(x, y, z)| V::new(x, y, z))
+}
+
+/// A signed distance off a plane, at least 0.5 either way.
+fn height() -> impl Strategy<Value = f32> {
+    prop_oneof![0.5f32..10.0, -10.0f32..-0.5]
+}
+
+/// The part of `v` perpendicular to `n`.
+fn along_plane(v: V, n: Dir3<World>) -> V {
+    v - n * n.to_vec().dot(v)
+}
+
 fn ray() -> impl Strategy<Value = Ray<World>> {
     (point(), direction()).prop_map(|(o, d)| Ray::new(o, d))
 }
@@ -683,14 +697,11 @@ proptest! {
     }
 
     #[test]
-    fn rays_aimed_at_a_plane_point_hit_it(o in point(), n in direction(), from in point()) {
+    fn rays_aimed_at_a_plane_point_hit_it(o in point(), n in direction(), h in height(), lateral in vector()) {
         let plane = Plane::from_point_normal(o, n);
-        let ray = Ray::through(from, o);
-        prop_assume!(ray.is_some());
-        let ray = ray.unwrap();
-        prop_assume!(plane.normal.dot(ray.dir).abs() > 0.1);
+        let ray = Ray::through(o + n * h + along_plane(lateral, n), o).unwrap();
         let hit = ray.intersect_plane(&plane).unwrap();
-        prop_assert!(hit.point.distance(o) < TOL * (1.0 + hit.t) * 10.0);
+        prop_assert!(hit.point.distance(o) < TOL * (1.0 + hit.t));
     }
 
     #[test]
@@ -794,13 +805,11 @@ proptest! {
     }
 
     #[test]
-    fn triangle_hits_reconstruct_from_barycentrics(tri in triangle(), (u, v) in uv(), from in point()) {
+    fn triangle_hits_reconstruct_from_barycentrics(tri in triangle(), (u, v) in uv(), h in height(), lateral in vector()) {
         let target = tri.point_at(u, v);
-        let ray = Ray::through(from, target);
-        prop_assume!(ray.is_some());
-        let ray = ray.unwrap();
         let n = tri.normal().unwrap();
-        prop_assume!(n.dot(ray.dir).abs() > 0.05);
+        // Start off the triangle's plane, so the ray is never parallel to it.
+        let ray = Ray::through(target + n * h + along_plane(lateral, n), target).unwrap();
         let th = ray.intersect_triangle(&tri, Culling::DoubleSided);
         prop_assert!(th.is_some(), "{:?} missed {:?}", ray, tri);
         let th = th.unwrap();
