@@ -195,21 +195,24 @@ impl<F> Ray<F> {
         let (mut t_enter, mut t_exit) = (f32::NEG_INFINITY, f32::INFINITY);
         let (mut enter_axis, mut exit_axis) = (None, None);
         for axis in 0..3 {
-            if d[axis] == 0.0 {
-                // Parallel to this slab: no constraint on t, but the origin
-                // must already be between the planes.
+            let inv = 1.0 / d[axis];
+            if inv.is_infinite() {
+                // Parallel to this slab (a zero or subnormal component): no
+                // constraint on t, but the origin must already be between
+                // the planes.
                 if !(lo[axis] <= o[axis] && o[axis] <= hi[axis]) {
                     return None;
                 }
                 continue;
             }
-            let inv = 1.0 / d[axis];
             let (mut near, mut far) = ((lo[axis] - o[axis]) * inv, (hi[axis] - o[axis]) * inv);
+            // NaN comes only from NaN input: `0 · ∞` is excluded above.
+            if near.is_nan() || far.is_nan() {
+                return None;
+            }
             if near > far {
                 core::mem::swap(&mut near, &mut far);
             }
-            // Written so that NaN never updates the interval, and every
-            // comparison with NaN ends in `None` below.
             if near > t_enter {
                 t_enter = near;
                 enter_axis = Some(axis);
@@ -217,9 +220,6 @@ impl<F> Ray<F> {
             if far < t_exit {
                 t_exit = far;
                 exit_axis = Some(axis);
-            }
-            if !(near <= far) {
-                return None;
             }
         }
         if !(t_enter <= t_exit && t_exit >= 0.0) {
@@ -230,7 +230,7 @@ impl<F> Ray<F> {
         } else {
             (t_exit, exit_axis?, 1.0)
         };
-        if !(t < f32::INFINITY) {
+        if !crate::ray::is_hit_distance(t) {
             return None;
         }
         let normal = axis_dir(axis, sign * d[axis]);

@@ -98,7 +98,8 @@ pub fn affine_combination<T: Affine>(points: &[T], weights: &[f32]) -> Option<T>
         return None;
     }
     let total: f32 = weights.iter().sum();
-    if !((total - 1.0).abs() <= AFFINE_WEIGHT_TOLERANCE) {
+    let sums_to_one = (total - 1.0).abs() <= AFFINE_WEIGHT_TOLERANCE; // false for NaN
+    if !sums_to_one {
         return None;
     }
     let offset = rest

@@ -99,7 +99,7 @@ impl<F> Ray<F> {
         let t = -plane.signed_distance(self.origin) / denom;
         // Also rejects NaN (from a NaN offset) and infinity (a denominator
         // that underflowed).
-        if !(t >= 0.0 && t < f32::INFINITY) {
+        if !crate::ray::is_hit_distance(t) {
             return None;
         }
         Some(Hit {

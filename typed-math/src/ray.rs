@@ -116,6 +116,12 @@ pub struct Hit<F> {
 
 impl_geometry_value!(Hit { t, point, normal });
 
+/// True for a usable hit distance: finite and `≥ 0` (false for NaN).
+#[inline(always)]
+pub(crate) fn is_hit_distance(t: f32) -> bool {
+    (0.0..f32::INFINITY).contains(&t)
+}
+
 impl<F> Hit<F> {
     /// True if the ray arrived against the normal (it hit the outside or
     /// front of the surface), which shading and refraction need to know.

@@ -90,7 +90,7 @@ impl<F> Ray<F> {
         let b = oc.dot(self.dir.to_vec());
         let closest = oc - self.dir * b;
         let disc = r * r - closest.length_squared();
-        if !(disc >= 0.0) {
+        if disc.is_nan() || disc < 0.0 {
             return None;
         }
         let h = crate::math::sqrt(disc);
@@ -101,7 +101,7 @@ impl<F> Ray<F> {
         let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (c / q, q) };
         let (near, far) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
         let t = if near >= 0.0 { near } else { far };
-        if !(t >= 0.0 && t < f32::INFINITY) {
+        if !crate::ray::is_hit_distance(t) {
             return None;
         }
         let point = self.at(t);

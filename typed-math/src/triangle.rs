@@ -148,6 +148,17 @@ pub struct TriangleHit<F> {
 impl_geometry_value!(TriangleHit { hit, u, v });
 
 /// Whether a ray–triangle test sees triangles from behind.
+///
+/// ```
+/// use typed_math::{Culling, Dir3, Point3, Ray, Triangle, World};
+/// // Counter-clockwise seen from +z, so its front faces +z.
+/// let tri = Triangle::new(Point3::<World>::ORIGIN, Point3::new(1.0, 0.0, 0.0), Point3::new(0.0, 1.0, 0.0));
+/// let from_front = Ray::new(Point3::new(0.2, 0.2, 1.0), Dir3::NEG_Z);
+/// let from_back = Ray::new(Point3::new(0.2, 0.2, -1.0), Dir3::Z);
+/// assert!(from_front.intersect_triangle(&tri, Culling::BackFaces).is_some());
+/// assert!(from_back.intersect_triangle(&tri, Culling::BackFaces).is_none());
+/// assert!(from_back.intersect_triangle(&tri, Culling::DoubleSided).is_some());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Culling {
     /// Both sides of a triangle are hit (glass, foliage, shadow rays through
@@ -209,7 +220,7 @@ impl<F> Ray<F> {
             return None;
         }
         let t = e2.dot(q) * inv;
-        if !(t >= 0.0 && t < f32::INFINITY) {
+        if !crate::ray::is_hit_distance(t) {
             return None;
         }
         Some(TriangleHit {

@@ -392,6 +392,26 @@ fn ray_aabb_axis_parallel_on_faces_and_edges() {
 }
 
 #[test]
+fn ray_aabb_subnormal_direction_component_is_parallel() {
+    // 1 / 1e-40 overflows to infinity; on the slab boundary that would be
+    // 0 · ∞ = NaN without special handling.
+    let d = Dir3::new(V::new(1.0, 1e-40, 0.0)).unwrap();
+    assert!(
+        d.y() > 0.0 && d.y() < f32::MIN_POSITIVE,
+        "subnormal survives normalization"
+    );
+    let span = Ray::new(p(-5.0, 1.0, 0.0), d)
+        .intersect_aabb(&unit_cube())
+        .unwrap();
+    assert_eq!((span.t_enter, span.t_exit), (4.0, 6.0));
+    assert!(
+        Ray::new(p(-5.0, 1.5, 0.0), d)
+            .intersect_aabb(&unit_cube())
+            .is_none()
+    );
+}
+
+#[test]
 fn ray_aabb_origin_inside_and_on_boundary() {
     let cube = unit_cube();
     let span = Ray::new(P::ORIGIN, Dir3::Z).intersect_aabb(&cube).unwrap();
