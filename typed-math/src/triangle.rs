@@ -6,7 +6,8 @@ use crate::{Aabb, Dir3, Hit, Plane, Point3, Ray, Vec3};
 /// A triangle in frame `F`, wound counter-clockwise when seen from the side
 /// its [`normal`](Triangle::normal) points to.
 ///
-/// A triangle whose vertices are (nearly) collinear or coincide is
+/// A triangle whose vertices are (nearly) collinear or coincide — the sine
+/// of the angle at `a` below 10⁻⁶, or an area that underflows `f32` — is
 /// degenerate: it has no normal, no barycentric coordinates and is never hit.
 ///
 /// ```
