@@ -51,6 +51,13 @@ mod rotation;
 mod spherical;
 mod vector;
 
+mod aabb;
+mod plane;
+mod ray;
+mod sphere;
+mod spline;
+mod triangle;
+
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
@@ -73,11 +80,19 @@ pub use spherical::Spherical;
 pub use transform::Transform;
 pub use vector::{Vec2, Vec3};
 
+pub use aabb::{Aabb, AabbHit};
+pub use plane::Plane;
+pub use ray::{Hit, Ray};
+pub use sphere::Sphere;
+pub use spline::{BSpline, CatmullRom, CatmullRomSpline, CubicBezier, Curve, Hermite};
+pub use triangle::{Culling, Triangle, TriangleHit};
+
 /// Re-export of the glam version this crate wraps, for the escape hatches.
 pub use glam;
 
 /// Everything a typical user needs, in one import.
 pub mod prelude {
+    pub use crate::{Aabb, Culling, Curve, Hit, Plane, Ray, Sphere, Triangle};
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
         Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
