@@ -2,14 +2,15 @@
 
 use core::marker::PhantomData;
 
-use crate::value::impl_tagged_value;
-use crate::{Normal3, Vec3};
+use crate::{Frame, Normal3, Vec3};
 
 /// A unit-length direction in frame `F` (light directions, view directions,
 /// unit normals).
 ///
 /// The only constructors normalize and return `None` on zero length or
-/// non-finite input, so a `Dir3` is always unit length.
+/// non-finite input, so a `Dir3` is always unit length. For the same reason
+/// it is not `Pod`/`Zeroable` (zero bytes are no direction): store
+/// [`to_vec`](Dir3::to_vec) in GPU structs.
 ///
 /// ```
 /// use typed_math::{Dir3, Vec3, World};
@@ -20,7 +21,50 @@ use crate::{Normal3, Vec3};
 #[repr(transparent)]
 pub struct Dir3<F>(pub(crate) glam::Vec3, pub(crate) PhantomData<fn() -> F>);
 
-impl_tagged_value!(Dir3, glam::Vec3, mint::Vector3<f32>);
+impl<F> Clone for Dir3<F> {
+    #[inline(always)]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<F> Copy for Dir3<F> {}
+impl<F> PartialEq for Dir3<F> {
+    #[inline]
+    fn eq(&self, other: &Self) -> bool {
+        self.0 == other.0
+    }
+}
+impl<F: Frame> core::fmt::Debug for Dir3<F> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "Dir3<{}>{:?}", F::NAME, self.0.to_array())
+    }
+}
+const _: () = {
+    assert!(core::mem::size_of::<Dir3<crate::World>>() == core::mem::size_of::<glam::Vec3>());
+    assert!(core::mem::align_of::<Dir3<crate::World>>() == core::mem::align_of::<glam::Vec3>());
+};
+
+#[cfg(feature = "mint")]
+impl<F> From<Dir3<F>> for mint::Vector3<f32> {
+    fn from(d: Dir3<F>) -> Self {
+        d.0.into()
+    }
+}
+#[cfg(feature = "serde")]
+impl<F> serde::Serialize for Dir3<F> {
+    fn serialize<Ser: serde::Serializer>(&self, s: Ser) -> Result<Ser::Ok, Ser::Error> {
+        self.0.serialize(s)
+    }
+}
+/// Deserializing normalizes, and fails on zero or non-finite vectors.
+#[cfg(feature = "serde")]
+impl<'de, F> serde::Deserialize<'de> for Dir3<F> {
+    fn deserialize<De: serde::Deserializer<'de>>(d: De) -> Result<Self, De::Error> {
+        let v = glam::Vec3::deserialize(d)?;
+        Self::from_glam(v)
+            .ok_or_else(|| serde::de::Error::custom("a direction must be finite and non-zero"))
+    }
+}
 
 impl<F> Dir3<F> {
     /// +x.
@@ -51,6 +95,33 @@ impl<F> Dir3<F> {
             v.0
         );
         Self(v.0, PhantomData)
+    }
+    /// The direction of a plain glam vector (normalized), or `None` if it is
+    /// zero or not finite.
+    #[inline]
+    pub fn from_glam(v: glam::Vec3) -> Option<Self> {
+        Self::new(Vec3::from_glam(v))
+    }
+    /// The unit vector as plain glam, frame forgotten.
+    #[inline(always)]
+    pub const fn to_glam(self) -> glam::Vec3 {
+        self.0
+    }
+    /// Reinterprets the direction as being in frame `G`.
+    #[inline(always)]
+    pub const fn retag<G>(self) -> Dir3<G> {
+        Dir3(self.0, PhantomData)
+    }
+    /// Always true (kept for symmetry with the other value types).
+    #[inline(always)]
+    pub fn is_finite(self) -> bool {
+        self.0.is_finite()
+    }
+    /// True if every component differs from `other`'s by at most
+    /// `max_abs_diff`.
+    #[inline]
+    pub fn abs_diff_eq(self, other: Self, max_abs_diff: f32) -> bool {
+        self.0.abs_diff_eq(other.0, max_abs_diff)
     }
     /// The direction as a unit vector.
     #[inline(always)]

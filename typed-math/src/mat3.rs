@@ -91,7 +91,10 @@ impl<S, D> Mat3<S, D> {
     /// The inverse-transpose that carries normals from `S` to `D`, or
     /// `None` if the matrix is singular.
     #[inline]
-    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>> {
+    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>>
+    where
+        D: crate::AffineFrame,
+    {
         self.try_inverse()
             .map(|inv| NormalMatrix::from_glam(inv.0.transpose()))
     }

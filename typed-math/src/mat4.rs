@@ -158,7 +158,10 @@ impl<S, D> Mat4<S, D> {
     /// The inverse-transpose of the linear part, which carries normals from
     /// `S` to `D`; `None` if the linear part is singular.
     #[inline]
-    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>> {
+    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>>
+    where
+        D: crate::AffineFrame,
+    {
         self.linear().normal_matrix()
     }
 }

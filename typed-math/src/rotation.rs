@@ -11,7 +11,7 @@ use crate::{Affine, Angle, Dir3, Linear, Mat4, Normal3, Transform, Vec3};
 pub use glam::EulerRot as EulerOrder;
 
 /// A rotation about the origin of frame `F`: a *change* of orientation,
-/// stored as a unit quaternion.
+/// stored as a unit quaternion (kept unit, hence not `Pod`).
 ///
 /// Rotations are "linear like vectors": they compose (written `+` through
 /// [`Linear`], **not commutative**), invert, and scale by a fraction
@@ -62,11 +62,6 @@ macro_rules! quat_common {
                 write!(f, "{}<{}>{:?}", stringify!($ty), F::NAME, self.0.to_array())
             }
         }
-        // SAFETY: `#[repr(transparent)]` over `glam::Quat` (Pod, Zeroable)
-        // plus a zero-sized `PhantomData`.
-        unsafe impl<F: 'static> bytemuck::Zeroable for $ty<F> {}
-        // SAFETY: as above; `PhantomData<fn() -> F>` is `Copy + 'static`.
-        unsafe impl<F: 'static> bytemuck::Pod for $ty<F> {}
         const _: () = assert!(
             core::mem::size_of::<$ty<crate::World>>() == core::mem::size_of::<glam::Quat>()
                 && core::mem::align_of::<$ty<crate::World>>()

@@ -150,17 +150,8 @@ fn ray_plane_nan() {
             .intersect_plane(&Plane::new(Dir3::Y, f32::NAN))
             .is_none()
     );
-    let nan_dir = Dir3::from_glam(typed_math::glam::Vec3::NAN);
-    assert!(
-        Ray::new(p(0.0, 4.0, 0.0), nan_dir)
-            .intersect_plane(&plane)
-            .is_none()
-    );
-    assert!(
-        Ray::new(p(0.0, 4.0, 0.0), Dir3::NEG_Y)
-            .intersect_plane(&Plane::new(nan_dir, 0.0))
-            .is_none()
-    );
+    // A NaN direction cannot be built: `Dir3` is unit length by construction.
+    assert!(Dir3::<World>::from_glam(typed_math::glam::Vec3::NAN).is_none());
 }
 
 // ---------------------------------------------------------------- Sphere
@@ -255,12 +246,6 @@ fn ray_sphere_degenerate_and_nan() {
     );
     assert!(
         Ray::new(p(0.0, f32::NAN, 5.0), Dir3::NEG_Z)
-            .intersect_sphere(&unit)
-            .is_none()
-    );
-    let nan_dir = Dir3::from_glam(typed_math::glam::Vec3::NAN);
-    assert!(
-        Ray::new(p(0.0, 0.0, 5.0), nan_dir)
             .intersect_sphere(&unit)
             .is_none()
     );
@@ -465,22 +450,7 @@ fn ray_aabb_nan() {
             .intersect_aabb(&cube)
             .is_none()
     );
-    assert!(
-        Ray::new(
-            p(-5.0, 0.0, 0.0),
-            Dir3::from_glam(typed_math::glam::Vec3::NAN)
-        )
-        .intersect_aabb(&cube)
-        .is_none()
-    );
-    assert!(
-        Ray::new(
-            p(-5.0, 0.0, 0.0),
-            Dir3::from_glam(typed_math::glam::Vec3::ZERO)
-        )
-        .intersect_aabb(&cube)
-        .is_none()
-    );
+    assert!(Dir3::<World>::from_glam(typed_math::glam::Vec3::ZERO).is_none());
     let nan_box = Aabb {
         min: p(-1.0, -1.0, -1.0),
         max: p(1.0, f32::NAN, 1.0),
@@ -617,15 +587,6 @@ fn ray_triangle_nan() {
     let nan_origin = Ray::new(p(f32::NAN, 0.2, 1.0), Dir3::NEG_Z);
     assert!(
         nan_origin
-            .intersect_triangle(&tri, Culling::DoubleSided)
-            .is_none()
-    );
-    let nan_dir = Ray::new(
-        p(0.2, 0.2, 1.0),
-        Dir3::from_glam(typed_math::glam::Vec3::NAN),
-    );
-    assert!(
-        nan_dir
             .intersect_triangle(&tri, Culling::DoubleSided)
             .is_none()
     );

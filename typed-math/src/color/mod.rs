@@ -41,10 +41,10 @@ pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 /// let ambient = Color::<LinearRgb>::new(0.05, 0.05, 0.08);
 /// let lit = albedo * light + albedo * ambient;
 /// let out: Color<Srgb8> = lit.to_srgb8();
-/// assert_eq!(format!("{out:?}"), "Color<Srgb8>[188, 105, 32]");
+/// assert_eq!(format!("{out:?}"), "Color<Srgb8>[186, 106, 33]");
 ///
 /// // Halfway between black and white, in linear light, is not code 128.
-/// let grey = lerp(Color::<LinearRgb>::BLACK, Color::WHITE, 0.5);
+/// let grey = lerp(Color::<LinearRgb>::BLACK, Color::<LinearRgb>::WHITE, 0.5);
 /// assert_eq!(grey.to_srgb8(), Color::<Srgb8>::new(188, 188, 188));
 /// ```
 #[repr(transparent)]

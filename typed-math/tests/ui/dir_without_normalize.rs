@@ -1,5 +1,5 @@
 // Building a unit direction from an arbitrary vector without normalizing.
-// (Not covered: `Dir3::from_glam`, which rustc suggests below, does not normalize either.)
+// (`Dir3::from_glam` normalizes too and returns an `Option`.)
 use core::marker::PhantomData;
 use typed_math::{Dir3, Vec3, World};
 
