@@ -145,6 +145,8 @@ impl<S, D> Mat4<S, D> {
     /// assert!(Mat4::<Model, World>::scale(1.0, 0.0, 1.0).try_inverse().is_none());
     /// ```
     #[inline]
+    // `!(|det| >= min)` also rejects a NaN determinant.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
         let det = self.0.determinant();
         if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {
@@ -156,7 +158,10 @@ impl<S, D> Mat4<S, D> {
     /// The inverse-transpose of the linear part, which carries normals from
     /// `S` to `D`; `None` if the linear part is singular.
     #[inline]
-    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>> {
+    pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>>
+    where
+        D: crate::AffineFrame,
+    {
         self.linear().normal_matrix()
     }
 }
@@ -270,5 +275,14 @@ impl<S> Transform<Point3<S>> for Mat4<S, Clip> {
     #[inline(always)]
     fn transform(&self, p: Point3<S>) -> ClipPoint {
         ClipPoint::from_glam(self.0 * p.0.extend(1.0))
+    }
+}
+
+/// Composition, glam-style: `b * a` applies `a` first.
+impl<R, S, D> Transform<Mat4<R, S>> for Mat4<S, D> {
+    type Output = Mat4<R, D>;
+    #[inline(always)]
+    fn transform(&self, first: Mat4<R, S>) -> Mat4<R, D> {
+        self.compose(first)
     }
 }

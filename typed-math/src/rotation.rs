@@ -11,7 +11,7 @@ use crate::{Affine, Angle, Dir3, Linear, Mat4, Normal3, Transform, Vec3};
 pub use glam::EulerRot as EulerOrder;
 
 /// A rotation about the origin of frame `F`: a *change* of orientation,
-/// stored as a unit quaternion.
+/// stored as a unit quaternion (kept unit, hence not `Pod`).
 ///
 /// Rotations are "linear like vectors": they compose (written `+` through
 /// [`Linear`], **not commutative**), invert, and scale by a fraction
@@ -62,11 +62,6 @@ macro_rules! quat_common {
                 write!(f, "{}<{}>{:?}", stringify!($ty), F::NAME, self.0.to_array())
             }
         }
-        // SAFETY: `#[repr(transparent)]` over `glam::Quat` (Pod, Zeroable)
-        // plus a zero-sized `PhantomData`.
-        unsafe impl<F: 'static> bytemuck::Zeroable for $ty<F> {}
-        // SAFETY: as above; `PhantomData<fn() -> F>` is `Copy + 'static`.
-        unsafe impl<F: 'static> bytemuck::Pod for $ty<F> {}
         const _: () = assert!(
             core::mem::size_of::<$ty<crate::World>>() == core::mem::size_of::<glam::Quat>()
                 && core::mem::align_of::<$ty<crate::World>>()
@@ -262,6 +257,7 @@ impl<F> Orientation<F> {
 impl<F> Add<Rotation<F>> for Orientation<F> {
     type Output = Self;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn add(self, r: Rotation<F>) -> Self {
         Self((r.0 * self.0).normalize(), PhantomData)
     }
@@ -270,6 +266,7 @@ impl<F> Add<Rotation<F>> for Orientation<F> {
 impl<F> Sub for Orientation<F> {
     type Output = Rotation<F>;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn sub(self, other: Self) -> Rotation<F> {
         Rotation((self.0 * other.0.conjugate()).normalize(), PhantomData)
     }
