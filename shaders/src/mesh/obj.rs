@@ -54,8 +54,8 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Mesh, ObjError> {
 ///   of the image, [`Uv`] at the top.
 /// - A `v` line's optional weight `w` divides the coordinates.
 ///
-/// Text with no triangle, or with a NaN or infinite coordinate, is
-/// rejected; so are faces whose attribute indices are out of range, or
+/// Text with no triangle, or with a NaN or infinite coordinate used by a
+/// face, is rejected (elements no face uses are not read); so are faces whose attribute indices are out of range, or
 /// that give texture coordinates or normals for some vertices but not
 /// others.
 ///
