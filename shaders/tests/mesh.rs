@@ -25,11 +25,11 @@ fn weld(mesh: &Mesh) -> Vec<usize> {
             for dy in -1..=1 {
                 for dz in -1..=1 {
                     let key = [c[0] + dx, c[1] + dy, c[2] + dz];
-                    if let Some(list) = cells.get(&key) {
-                        if let Some(&j) = list.iter().find(|&&j| ps[j].abs_diff_eq(p, WELD)) {
-                            found = Some(j);
-                            break 'search;
-                        }
+                    if let Some(list) = cells.get(&key)
+                        && let Some(&j) = list.iter().find(|&&j| ps[j].abs_diff_eq(p, WELD))
+                    {
+                        found = Some(j);
+                        break 'search;
                     }
                 }
             }
@@ -56,7 +56,10 @@ fn directed_edges(mesh: &Mesh) -> HashMap<(usize, usize), usize> {
     let mut edges = HashMap::new();
     for t in mesh.triangles() {
         let [a, b, c] = t.map(|i| w[i as usize]);
-        assert!(a != b && b != c && c != a, "triangle {t:?} degenerates after welding");
+        assert!(
+            a != b && b != c && c != a,
+            "triangle {t:?} degenerates after welding"
+        );
         for e in [(a, b), (b, c), (c, a)] {
             *edges.entry(e).or_insert(0) += 1;
         }
@@ -70,7 +73,11 @@ fn assert_watertight(mesh: &Mesh) {
     let edges = directed_edges(mesh);
     for (&(a, b), &n) in &edges {
         assert_eq!(n, 1, "directed edge {a}->{b} used {n} times");
-        assert_eq!(edges.get(&(b, a)), Some(&1), "edge {a}-{b} is on only one triangle");
+        assert_eq!(
+            edges.get(&(b, a)),
+            Some(&1),
+            "edge {a}-{b} is on only one triangle"
+        );
     }
 }
 
@@ -97,14 +104,21 @@ fn geometric_normal(mesh: &Mesh, t: [u32; 3]) -> Vec3<Model> {
 /// agrees with its three vertex normals; UVs finite.
 fn assert_normals_consistent(mesh: &Mesh) {
     for (i, n) in mesh.normals().iter().enumerate() {
-        assert!((n.length() - 1.0).abs() < 1e-5, "normal {i} has length {}", n.length());
+        assert!(
+            (n.length() - 1.0).abs() < 1e-5,
+            "normal {i} has length {}",
+            n.length()
+        );
     }
     for &t in mesh.triangles() {
         let g = geometric_normal(mesh, t);
         assert!(g.length() > 0.0, "triangle {t:?} is degenerate");
         for i in t {
             let n = mesh.normals()[i as usize];
-            assert!(n.dot(g) > 0.0, "triangle {t:?} winds against vertex {i}'s normal {n:?}");
+            assert!(
+                n.dot(g) > 0.0,
+                "triangle {t:?} winds against vertex {i}'s normal {n:?}"
+            );
         }
     }
     assert!(mesh.uvs().iter().all(|uv| uv.is_finite()));
@@ -120,7 +134,10 @@ fn assert_outward(mesh: &Mesh, centre: impl Fn(Point3<Model>) -> Point3<Model>) 
 
 fn assert_uvs_in_unit_square(mesh: &Mesh) {
     for uv in mesh.uvs() {
-        assert!((0.0..=1.0).contains(&uv.x()) && (0.0..=1.0).contains(&uv.y()), "uv {uv:?}");
+        assert!(
+            (0.0..=1.0).contains(&uv.x()) && (0.0..=1.0).contains(&uv.y()),
+            "uv {uv:?}"
+        );
     }
 }
 
@@ -159,7 +176,11 @@ fn cube_counts_topology_normals() {
         corners.sort_by(|a, b| a.partial_cmp(b).unwrap());
         assert_eq!(corners, [(0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0)]);
     }
-    assert!(m.positions().iter().all(|p| p.to_glam().abs() == glam::Vec3::ONE));
+    assert!(
+        m.positions()
+            .iter()
+            .all(|p| p.to_glam().abs() == glam::Vec3::ONE)
+    );
 }
 
 #[test]
@@ -197,7 +218,10 @@ fn uv_sphere_uv_layout() {
     for (p, uv) in m.positions().iter().zip(m.uvs()) {
         // v = 0 at the north pole, 1 at the south pole, linear in latitude.
         let latitude = p.y().clamp(-1.0, 1.0).asin();
-        assert!((uv.y() - (0.5 - latitude / std::f32::consts::PI)).abs() < 1e-4, "{p:?} {uv:?}");
+        assert!(
+            (uv.y() - (0.5 - latitude / std::f32::consts::PI)).abs() < 1e-4,
+            "{p:?} {uv:?}"
+        );
         if p.y() == 1.0 || p.y() == -1.0 {
             assert!(uv.x() > 0.0 && uv.x() < 1.0, "pole vertices sit mid-sector");
         }
@@ -234,7 +258,8 @@ fn icosphere_uvs_are_continuous() {
     let m = generate::icosphere(1.0, 3).unwrap();
     for &t in m.triangles() {
         let us = t.map(|i| m.uvs()[i as usize].x());
-        let span = us.iter().cloned().fold(f32::MIN, f32::max) - us.iter().cloned().fold(f32::MAX, f32::min);
+        let span = us.iter().cloned().fold(f32::MIN, f32::max)
+            - us.iter().cloned().fold(f32::MAX, f32::min);
         assert!(span < 0.3, "triangle {t:?} spans u {us:?}");
     }
     for uv in m.uvs() {
@@ -287,7 +312,10 @@ fn cylinder_counts_topology_normals() {
             }
         }
         // Flat caps: every cap triangle's vertices share the cap normal.
-        let caps = m.triangles().iter().filter(|t| t.iter().all(|&i| m.normals()[i as usize].y() != 0.0));
+        let caps = m
+            .triangles()
+            .iter()
+            .filter(|t| t.iter().all(|&i| m.normals()[i as usize].y() != 0.0));
         assert_eq!(caps.count(), 2 * s);
     }
 }
@@ -425,8 +453,14 @@ fn invalid_parameters_are_errors() {
         assert_invalid(generate::plane(bad, 1.0, 1, 1));
         assert_invalid(generate::plane(1.0, bad, 1, 1));
         if !bad.is_finite() {
-            assert_invalid(generate::lathe(&[Point2::new(1.0, 0.0), Point2::new(1.0, bad)], 8));
-            assert_invalid(generate::lathe(&[Point2::new(bad, 0.0), Point2::new(1.0, 1.0)], 8));
+            assert_invalid(generate::lathe(
+                &[Point2::new(1.0, 0.0), Point2::new(1.0, bad)],
+                8,
+            ));
+            assert_invalid(generate::lathe(
+                &[Point2::new(bad, 0.0), Point2::new(1.0, 1.0)],
+                8,
+            ));
         }
     }
     assert_invalid(generate::uv_sphere(1.0, 2, 4));
@@ -442,10 +476,22 @@ fn invalid_parameters_are_errors() {
     assert_invalid(generate::uv_sphere(1.0, u32::MAX, u32::MAX));
     // Lathe: too few points or segments, negative radius, no surface.
     assert_invalid(generate::lathe(&[Point2::new(1.0, 0.0)], 8));
-    assert_invalid(generate::lathe(&[Point2::new(1.0, 0.0), Point2::new(1.0, 1.0)], 2));
-    assert_invalid(generate::lathe(&[Point2::new(-1.0, 0.0), Point2::new(1.0, 1.0)], 8));
-    assert_invalid(generate::lathe(&[Point2::new(1.0, 1.0), Point2::new(1.0, 1.0)], 8));
-    assert_invalid(generate::lathe(&[Point2::new(0.0, 0.0), Point2::new(0.0, 1.0)], 8));
+    assert_invalid(generate::lathe(
+        &[Point2::new(1.0, 0.0), Point2::new(1.0, 1.0)],
+        2,
+    ));
+    assert_invalid(generate::lathe(
+        &[Point2::new(-1.0, 0.0), Point2::new(1.0, 1.0)],
+        8,
+    ));
+    assert_invalid(generate::lathe(
+        &[Point2::new(1.0, 1.0), Point2::new(1.0, 1.0)],
+        8,
+    ));
+    assert_invalid(generate::lathe(
+        &[Point2::new(0.0, 0.0), Point2::new(0.0, 1.0)],
+        8,
+    ));
     // Sizes whose vertices overflow f32.
     assert_invalid(generate::torus(f32::MAX, f32::MAX / 2.0, 8, 8));
 }
@@ -459,14 +505,29 @@ fn bunny_path() -> String {
 #[test]
 fn bunny_loads_with_header_counts() {
     let text = std::fs::read_to_string(bunny_path()).unwrap();
-    assert!(text.starts_with("# Stanford bunny (low resolution), from the Stanford 3D Scanning Repository,"));
-    assert!(text.lines().nth(2).unwrap().contains("1839 vertices, 3674 triangles"));
+    assert!(text.starts_with(
+        "# Stanford bunny (low resolution), from the Stanford 3D Scanning Repository,"
+    ));
+    assert!(
+        text.lines()
+            .nth(2)
+            .unwrap()
+            .contains("1839 vertices, 3674 triangles")
+    );
     let bunny = load_obj(bunny_path()).unwrap();
     assert_eq!(bunny.vertex_count(), 1839);
     assert_eq!(bunny.triangles().len(), 3674);
     assert!(bunny.positions().iter().all(|p| p.is_finite()));
-    assert!(bunny.normals().iter().all(|n| (n.length() - 1.0).abs() < 1e-5));
-    assert!(bunny.uvs().iter().all(|uv| *uv == Point2::ORIGIN), "no vt: uv (0, 0)");
+    assert!(
+        bunny
+            .normals()
+            .iter()
+            .all(|n| (n.length() - 1.0).abs() < 1e-5)
+    );
+    assert!(
+        bunny.uvs().iter().all(|uv| *uv == Point2::ORIGIN),
+        "no vt: uv (0, 0)"
+    );
     // Loading from memory gives the same mesh.
     let again = parse_obj(&text).unwrap();
     assert_eq!(again.positions(), bunny.positions());
@@ -485,7 +546,10 @@ fn bunny_loads_with_header_counts() {
 
 fn obj_err(text: &str) -> shaders::ObjError {
     match parse_obj(text) {
-        Ok(m) => panic!("expected an error, got a mesh of {} triangles", m.triangles().len()),
+        Ok(m) => panic!(
+            "expected an error, got a mesh of {} triangles",
+            m.triangles().len()
+        ),
         Err(e) => {
             assert_eq!(e.path.to_str(), Some("<memory>"));
             e
@@ -512,7 +576,10 @@ fn obj_bad_number_has_its_line() {
 
     let e = obj_err(&format!("{TRI}vt 0.5\nf 1 2 3\n"));
     assert_eq!(e.line, Some(4));
-    assert!(e.message.contains("texture coordinate needs 2 numbers"), "{e}");
+    assert!(
+        e.message.contains("texture coordinate needs 2 numbers"),
+        "{e}"
+    );
 
     let e = obj_err(&format!("{TRI}f 1 2 three\n"));
     assert_eq!(e.line, Some(4));
@@ -531,8 +598,14 @@ fn obj_bad_number_has_its_line() {
 fn obj_face_index_out_of_range_has_its_line() {
     let e = obj_err(&format!("{TRI}f 1 2 3\n\nf 1 2 2000\n"));
     assert_eq!(e.line, Some(6));
-    assert_eq!(e.message, "face refers to vertex 2000 but only 3 vertices are defined");
-    assert_eq!(e.to_string(), "<memory>:6: face refers to vertex 2000 but only 3 vertices are defined");
+    assert_eq!(
+        e.message,
+        "face refers to vertex 2000 but only 3 vertices are defined"
+    );
+    assert_eq!(
+        e.to_string(),
+        "<memory>:6: face refers to vertex 2000 but only 3 vertices are defined"
+    );
 
     let e = obj_err(&format!("{TRI}f 0 1 2\n"));
     assert_eq!(e.line, Some(4));
@@ -540,11 +613,18 @@ fn obj_face_index_out_of_range_has_its_line() {
 
     let e = obj_err(&format!("{TRI}f -1 -2 -4\n"));
     assert_eq!(e.line, Some(4));
-    assert!(e.message.contains("vertex -4 (relative) but only 3 vertices are defined before this line"), "{e}");
+    assert!(
+        e.message
+            .contains("vertex -4 (relative) but only 3 vertices are defined before this line"),
+        "{e}"
+    );
 
     let e = obj_err(&format!("{TRI}vn 0 0 1\nf 1//1 2//1 3//2\n"));
     assert_eq!(e.line, Some(5));
-    assert_eq!(e.message, "face refers to normal 2 but only 1 normals are defined");
+    assert_eq!(
+        e.message,
+        "face refers to normal 2 but only 1 normals are defined"
+    );
 
     let e = obj_err(&format!("{TRI}vt 0 0\nf 1/1 2/1 3/9\n"));
     assert_eq!(e.line, Some(5));
@@ -598,7 +678,10 @@ fn obj_non_finite_coordinate_has_its_line() {
     assert!(e.message.contains("normal is not finite"), "{e}");
     let e = obj_err(&format!("{TRI}vt inf 0\nf 1/1 2/1 3/1\n"));
     assert_eq!(e.line, Some(4));
-    assert!(e.message.contains("texture coordinate is not finite"), "{e}");
+    assert!(
+        e.message.contains("texture coordinate is not finite"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -616,21 +699,37 @@ fn obj_quad_is_triangulated_keeping_winding() {
 fn obj_normals_and_flipped_texcoords() {
     let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 2\nf 1/1/1 2/2/1 3/3/1\n";
     let m = parse_obj(text).unwrap();
-    assert_eq!(m.uvs(), &[Point2::new(0.0, 1.0), Point2::new(1.0, 1.0), Point2::new(0.0, 0.0)]);
+    assert_eq!(
+        m.uvs(),
+        &[
+            Point2::new(0.0, 1.0),
+            Point2::new(1.0, 1.0),
+            Point2::new(0.0, 0.0)
+        ]
+    );
     // Given normals are normalized.
     assert!(m.normals().iter().all(|n| n.to_glam() == glam::Vec3::Z));
     // Texture coordinates on some face vertices but not others.
     let e = obj_err("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1/1 3 2/1\n");
     assert_eq!(e.line, Some(6));
-    assert!(e.message.contains("face vertex `3` has no texture coordinate"), "{e}");
+    assert!(
+        e.message
+            .contains("face vertex `3` has no texture coordinate"),
+        "{e}"
+    );
 }
 
 #[test]
 fn obj_objects_are_merged() {
-    let text = format!("o a\n{TRI}f 1 2 3\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\ng c\nf 1 2 6\n");
+    let text =
+        format!("o a\n{TRI}f 1 2 3\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\ng c\nf 1 2 6\n");
     let m = parse_obj(&text).unwrap();
     assert_eq!(m.triangles().len(), 3);
-    let z: Vec<f32> = m.triangles().iter().map(|t| t.iter().map(|&i| m.positions()[i as usize].z()).sum()).collect();
+    let z: Vec<f32> = m
+        .triangles()
+        .iter()
+        .map(|t| t.iter().map(|&i| m.positions()[i as usize].z()).sum())
+        .collect();
     assert_eq!(z, [0.0, 3.0, 1.0]);
     assert_normals_consistent(&m);
 }

@@ -79,7 +79,9 @@ fn check_size(name: &str, value: f32) -> Result<(), MeshError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(invalid(format!("{name} must be finite and greater than 0, got {value}")))
+        Err(invalid(format!(
+            "{name} must be finite and greater than 0, got {value}"
+        )))
     }
 }
 
@@ -88,7 +90,9 @@ fn check_segments(name: &str, value: u32, min: u32) -> Result<(), MeshError> {
     if value >= min {
         Ok(())
     } else {
-        Err(invalid(format!("{name} must be at least {min}, got {value}")))
+        Err(invalid(format!(
+            "{name} must be at least {min}, got {value}"
+        )))
     }
 }
 
@@ -104,12 +108,10 @@ fn check_vertex_count(vertices: u64) -> Result<usize, MeshError> {
     }
 }
 
-/// The unit radial direction at angle `turn` (in turns) about +y.
+/// The unit radial direction `(sin θ, cos θ)` at angle `turn` (in turns)
+/// about +y. Angle 0 is exact, so the seam copies coincide bit for bit.
 fn radial(turn: f32) -> (f32, f32) {
-    // sin and cos of exact multiples of a quarter turn are exact, so
-    // seam and axis-aligned vertices land exactly where they should.
-    let (s, c) = turns(turn).sin_cos();
-    (s, c)
+    turns(turn).sin_cos()
 }
 
 /// One ring of a surface of revolution: a profile point with its outward
@@ -138,7 +140,11 @@ fn revolve(b: &mut Builder, rings: &[Ring], segments: u32) {
         let pole = ring.r == 0.0;
         let count = if pole { segments } else { segments + 1 };
         for j in 0..count {
-            let u = if pole { (j as f32 + 0.5) / segments as f32 } else { j as f32 / segments as f32 };
+            let u = if pole {
+                (j as f32 + 0.5) / segments as f32
+            } else {
+                j as f32 / segments as f32
+            };
             // The seam column reuses angle 0 exactly.
             let turn = if j == segments { 0.0 } else { u };
             let (s, c) = radial(turn);
@@ -188,7 +194,8 @@ fn cap(b: &mut Builder, y: f32, radius: f32, up: bool, segments: u32) {
     for j in 0..segments {
         let p = centre + 1 + j;
         let q = centre + 1 + (j + 1) % segments;
-        b.triangles.push(if up { [centre, p, q] } else { [centre, q, p] });
+        b.triangles
+            .push(if up { [centre, p, q] } else { [centre, q, p] });
     }
 }
 
@@ -269,7 +276,13 @@ pub fn uv_sphere(radius: f32, sectors: u32, stacks: u32) -> Result<Mesh, MeshErr
             } else {
                 turns(0.5 * t - 0.25).sin_cos()
             };
-            Ring { r: radius * cos, y: radius * sin, nr: cos, ny: sin, v: 1.0 - t }
+            Ring {
+                r: radius * cos,
+                y: radius * sin,
+                nr: cos,
+                ny: sin,
+                v: 1.0 - t,
+            }
         })
         .collect();
     let mut b = Builder::with_capacity(vertices, 2 * sectors as usize * (stacks as usize - 1));
@@ -349,16 +362,23 @@ pub fn icosphere(radius: f32, subdivisions: u32) -> Result<Mesh, MeshError> {
     let mut b = Builder::with_capacity(dirs.len() + dirs.len() / 8, faces.len());
     for &d in &dirs {
         let (u, v) = uv_of(d);
-        b.vertex(Point3::from_glam(d * radius), Normal3::from_glam(d), Point2::new(u, v));
+        b.vertex(
+            Point3::from_glam(d * radius),
+            Normal3::from_glam(d),
+            Point2::new(u, v),
+        );
     }
     let mut shifted: HashMap<u32, u32> = HashMap::new();
     for face in faces {
         let is_pole = |i: u32| i < 2;
         let us = face.map(|i| b.uvs[i as usize].x());
-        let (lo, hi) = face.iter().zip(us).filter(|(i, _)| !is_pole(**i)).fold(
-            (f32::INFINITY, f32::NEG_INFINITY),
-            |(lo, hi), (_, u)| (lo.min(u), hi.max(u)),
-        );
+        let (lo, hi) = face
+            .iter()
+            .zip(us)
+            .filter(|(i, _)| !is_pole(**i))
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), (_, u)| {
+                (lo.min(u), hi.max(u))
+            });
         let mut tri = face;
         if hi - lo > 0.5 {
             // The triangle straddles the seam: use copies of its small-u
@@ -381,8 +401,11 @@ pub fn icosphere(radius: f32, subdivisions: u32) -> Result<Mesh, MeshError> {
         }
         if let Some(p) = tri.iter().position(|&i| is_pole(i)) {
             // A pole takes the mean u of the triangle's other two vertices.
-            let others: f32 =
-                tri.iter().filter(|&&i| !is_pole(i)).map(|&i| b.uvs[i as usize].x()).sum();
+            let others: f32 = tri
+                .iter()
+                .filter(|&&i| !is_pole(i))
+                .map(|&i| b.uvs[i as usize].x())
+                .sum();
             let k = tri[p] as usize;
             let uv = Point2::new(others / 2.0, b.uvs[k].y());
             tri[p] = b.vertex(b.positions[k], b.normals[k], uv);
@@ -390,7 +413,12 @@ pub fn icosphere(radius: f32, subdivisions: u32) -> Result<Mesh, MeshError> {
         b.triangles.push(tri);
     }
     // The original pole vertices are now on no triangle: drop them.
-    let Builder { positions, normals, uvs, triangles } = b;
+    let Builder {
+        positions,
+        normals,
+        uvs,
+        triangles,
+    } = b;
     let b = Builder {
         positions: positions[2..].to_vec(),
         normals: normals[2..].to_vec(),
@@ -436,7 +464,11 @@ pub fn torus(
     let rings: Vec<Ring> = (0..=minor_segments)
         .map(|k| {
             let t = k as f32 / minor_segments as f32;
-            let (sin, cos) = if k == minor_segments { (0.0, 1.0) } else { turns(t).sin_cos() };
+            let (sin, cos) = if k == minor_segments {
+                (0.0, 1.0)
+            } else {
+                turns(t).sin_cos()
+            };
             Ring {
                 r: major_radius + minor_radius * cos,
                 y: minor_radius * sin,
@@ -446,8 +478,10 @@ pub fn torus(
             }
         })
         .collect();
-    let mut b =
-        Builder::with_capacity(vertices, 2 * major_segments as usize * minor_segments as usize);
+    let mut b = Builder::with_capacity(
+        vertices,
+        2 * major_segments as usize * minor_segments as usize,
+    );
     revolve(&mut b, &rings, major_segments);
     b.finish()
 }
@@ -475,8 +509,20 @@ pub fn cylinder(radius: f32, height: f32, segments: u32) -> Result<Mesh, MeshErr
     let h = height * 0.5;
     let mut b = Builder::with_capacity(vertices, 4 * segments as usize);
     let side = [
-        Ring { r: radius, y: -h, nr: 1.0, ny: 0.0, v: 1.0 },
-        Ring { r: radius, y: h, nr: 1.0, ny: 0.0, v: 0.0 },
+        Ring {
+            r: radius,
+            y: -h,
+            nr: 1.0,
+            ny: 0.0,
+            v: 1.0,
+        },
+        Ring {
+            r: radius,
+            y: h,
+            nr: 1.0,
+            ny: 0.0,
+            v: 0.0,
+        },
     ];
     revolve(&mut b, &side, segments);
     cap(&mut b, h, radius, true, segments);
@@ -511,10 +557,27 @@ pub fn cone(radius: f32, height: f32, segments: u32) -> Result<Mesh, MeshError> 
     let slant = height.hypot(radius);
     let (nr, ny) = (height / slant, radius / slant);
     if !(nr.is_finite() && ny.is_finite()) {
-        return Err(invalid(format!("radius {radius} and height {height} overflow")));
+        return Err(invalid(format!(
+            "radius {radius} and height {height} overflow"
+        )));
     }
     let mut b = Builder::with_capacity(vertices, 2 * segments as usize);
-    let side = [Ring { r: radius, y: -h, nr, ny, v: 1.0 }, Ring { r: 0.0, y: h, nr, ny, v: 0.0 }];
+    let side = [
+        Ring {
+            r: radius,
+            y: -h,
+            nr,
+            ny,
+            v: 1.0,
+        },
+        Ring {
+            r: 0.0,
+            y: h,
+            nr,
+            ny,
+            v: 0.0,
+        },
+    ];
     revolve(&mut b, &side, segments);
     cap(&mut b, -h, radius, false, segments);
     b.finish()
@@ -606,10 +669,15 @@ pub fn plane(width: f32, depth: f32, x_segments: u32, z_segments: u32) -> Result
 pub fn lathe(profile: &[Point2<Profile>], segments: u32) -> Result<Mesh, MeshError> {
     check_segments("segments", segments, 3)?;
     if profile.len() < 2 {
-        return Err(invalid(format!("the profile needs at least 2 points, got {}", profile.len())));
+        return Err(invalid(format!(
+            "the profile needs at least 2 points, got {}",
+            profile.len()
+        )));
     }
-    if let Some((i, p)) =
-        profile.iter().enumerate().find(|(_, p)| !(p.is_finite() && p.x() >= 0.0))
+    if let Some((i, p)) = profile
+        .iter()
+        .enumerate()
+        .find(|(_, p)| !(p.is_finite() && p.x() >= 0.0))
     {
         return Err(invalid(format!(
             "profile point {i} is ({}, {}): coordinates must be finite and the radius x ≥ 0",
@@ -642,14 +710,24 @@ pub fn lathe(profile: &[Point2<Profile>], segments: u32) -> Result<Mesh, MeshErr
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            let before = if i > 0 { seg_normals[i - 1] } else { glam::Vec2::ZERO };
+            let before = if i > 0 {
+                seg_normals[i - 1]
+            } else {
+                glam::Vec2::ZERO
+            };
             let after = seg_normals.get(i).copied().unwrap_or(glam::Vec2::ZERO);
             let n = (before + after)
                 .try_normalize()
                 .or_else(|| after.try_normalize())
                 .or_else(|| before.try_normalize())
                 .unwrap_or(glam::Vec2::Y);
-            Ring { r: p.x(), y: p.y(), nr: n.x, ny: n.y, v: 1.0 - lengths[i] / total }
+            Ring {
+                r: p.x(),
+                y: p.y(),
+                nr: n.x,
+                ny: n.y,
+                v: 1.0 - lengths[i] / total,
+            }
         })
         .collect();
     let mut b = Builder::with_capacity(vertices, 2 * vertices);

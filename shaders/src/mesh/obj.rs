@@ -79,6 +79,8 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
         line,
         message,
     };
+    // `..Default::default()` covers the fields tobj's optional features add.
+    #[allow(clippy::needless_update)]
     let options = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
@@ -110,19 +112,33 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
             return Err(err(line, message));
         }
         let base = positions.len() as u32;
-        positions.extend(m.positions.chunks_exact(3).map(|p| Point3::new(p[0], p[1], p[2])));
+        positions.extend(
+            m.positions
+                .chunks_exact(3)
+                .map(|p| Point3::new(p[0], p[1], p[2])),
+        );
         if m.normals.is_empty() {
             normals.extend(std::iter::repeat_n(None, n));
         } else {
-            normals.extend(m.normals.chunks_exact(3).map(|v| Some(Normal3::new(v[0], v[1], v[2]))));
+            normals.extend(
+                m.normals
+                    .chunks_exact(3)
+                    .map(|v| Some(Normal3::new(v[0], v[1], v[2]))),
+            );
         }
         if m.texcoords.is_empty() {
             uvs.extend(std::iter::repeat_n(Point2::ORIGIN, n));
         } else {
-            uvs.extend(m.texcoords.chunks_exact(2).map(|t| Point2::new(t[0], 1.0 - t[1])));
+            uvs.extend(
+                m.texcoords
+                    .chunks_exact(2)
+                    .map(|t| Point2::new(t[0], 1.0 - t[1])),
+            );
         }
         triangles.extend(
-            m.indices.chunks_exact(3).map(|t| [base + t[0], base + t[1], base + t[2]]),
+            m.indices
+                .chunks_exact(3)
+                .map(|t| [base + t[0], base + t[1], base + t[2]]),
         );
     }
 
@@ -153,7 +169,9 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
             .iter()
             .zip(smooth)
             .map(|(given, smooth)| {
-                given.and_then(|n| n.normalize()).map_or(smooth, |d| d.to_normal())
+                given
+                    .and_then(|n| n.normalize())
+                    .map_or(smooth, |d| d.to_normal())
             })
             .collect();
         mesh.with_normals(merged).and_then(|m| m.with_uvs(uvs))
@@ -165,7 +183,9 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
 
 /// The lines of `text` as tobj reads them: 1-based number and words.
 fn lines(text: &str) -> impl Iterator<Item = (usize, &str, Vec<&str>)> {
-    text.lines().enumerate().map(|(i, line)| (i + 1, line, line.split_whitespace().collect()))
+    text.lines()
+        .enumerate()
+        .map(|(i, line)| (i + 1, line, line.split_whitespace().collect()))
 }
 
 fn number(word: &str) -> Option<f32> {
@@ -214,7 +234,7 @@ fn locate(text: &str, kind: tobj::LoadError) -> (Option<usize>, String) {
                         3 | 6 => None,
                         4 => match number(words[4]) {
                             None => Some(format!("`v` line: weight `{}` is not a number", words[4])),
-                            Some(w) if w == 0.0 => Some("`v` line: the weight w is 0".into()),
+                            Some(0.0) => Some("`v` line: the weight w is 0".into()),
                             Some(_) => None,
                         },
                         count => Some(format!(
@@ -283,7 +303,9 @@ fn locate_index(text: &str, slot: usize) -> Option<(usize, String)> {
         ("vt", "texture coordinate", "texture coordinates"),
         ("vn", "normal", "normals"),
     ][slot];
-    let total = lines(text).filter(|(_, _, w)| w.first() == Some(&keyword)).count();
+    let total = lines(text)
+        .filter(|(_, _, w)| w.first() == Some(&keyword))
+        .count();
     let mut so_far = 0;
     // tobj checks absolute indices against all elements defined in the file
     // and resolves relative ones against those defined before the face.
@@ -292,7 +314,9 @@ fn locate_index(text: &str, slot: usize) -> Option<(usize, String)> {
             Some(&w) if w == keyword => so_far += 1,
             Some(&"f") => {
                 for word in &words[1..] {
-                    let Some(index) = face_word(word).and_then(|i| i[slot]) else { continue };
+                    let Some(index) = face_word(word).and_then(|i| i[slot]) else {
+                        continue;
+                    };
                     let message = if index == 0 {
                         format!("face refers to {name} 0, but OBJ indices start at 1")
                     } else if index > 0 && index as usize > total {
@@ -325,7 +349,12 @@ fn locate_partial(text: &str, slot: usize, name: &str) -> (Option<usize>, String
     let faces = || {
         lines(text)
             .filter(|(_, _, w)| w.first() == Some(&"f"))
-            .flat_map(|(n, _, w)| w[1..].iter().map(move |word| (n, word.to_string())).collect::<Vec<_>>())
+            .flat_map(|(n, _, w)| {
+                w[1..]
+                    .iter()
+                    .map(move |word| (n, word.to_string()))
+                    .collect::<Vec<_>>()
+            })
     };
     let has = |word: &str| face_word(word).is_some_and(|i| i[slot].is_some());
     let found = faces().find(|(_, word)| !has(word));
@@ -336,7 +365,10 @@ fn locate_partial(text: &str, slot: usize, name: &str) -> (Option<usize>, String
     };
     match found {
         Some((n, word)) => (Some(n), message(&word)),
-        None => (None, format!("some face vertices have a {name} index and others do not")),
+        None => (
+            None,
+            format!("some face vertices have a {name} index and others do not"),
+        ),
     }
 }
 
@@ -352,13 +384,20 @@ fn locate_non_finite(text: &str, keyword: &str) -> (Option<usize>, String) {
         if words.first() != Some(&keyword) {
             return None;
         }
-        let mut values: Vec<f32> = words[1..].iter().take(count).filter_map(|w| number(w)).collect();
+        let mut values: Vec<f32> = words[1..]
+            .iter()
+            .take(count)
+            .filter_map(|w| number(w))
+            .collect();
         if keyword == "v" && words.len() == 5 {
             let w = number(words[4]).unwrap_or(1.0);
             values.iter_mut().for_each(|x| *x /= w);
         }
         values.iter().any(|x| !x.is_finite()).then(|| {
-            (n, format!("{what} is not finite (NaN or infinite): `{}`", line.trim()))
+            (
+                n,
+                format!("{what} is not finite (NaN or infinite): `{}`", line.trim()),
+            )
         })
     });
     match found {
