@@ -98,7 +98,7 @@ pub fn affine_combination<T: Affine>(points: &[T], weights: &[f32]) -> Option<T>
         return None;
     }
     let total: f32 = weights.iter().sum();
-    if !((total - 1.0).abs() <= AFFINE_WEIGHT_TOLERANCE) {
+    if total.is_nan() || (total - 1.0).abs() > AFFINE_WEIGHT_TOLERANCE {
         return None;
     }
     let offset = rest

@@ -80,7 +80,7 @@ impl<S, D> Mat3<S, D> {
     #[inline]
     pub fn try_inverse(&self) -> Option<Mat3<D, S>> {
         let det = self.0.determinant();
-        if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {
+        if !det.is_finite() || det.abs() < MIN_DETERMINANT {
             return None;
         }
         let inv = self.0.inverse();

@@ -147,7 +147,7 @@ impl<S, D> Mat4<S, D> {
     #[inline]
     pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
         let det = self.0.determinant();
-        if !(det.abs() >= MIN_DETERMINANT) || !det.is_finite() {
+        if !det.is_finite() || det.abs() < MIN_DETERMINANT {
             return None;
         }
         let inv = self.0.inverse();

@@ -1,6 +1,8 @@
 //! Scalar functions that `core` lacks: `std` when available, `libm` otherwise.
 
 #[cfg(feature = "std")]
+// Not every helper has a caller yet (e.g. `powf`, `floor`, `round`).
+#[allow(dead_code)]
 mod imp {
     #[inline]
     pub fn sin(x: f32) -> f32 {

@@ -261,6 +261,8 @@ impl<F> Orientation<F> {
 /// Turning an orientation by a rotation (applied in `F`).
 impl<F> Add<Rotation<F>> for Orientation<F> {
     type Output = Self;
+    // Turning is quaternion multiplication.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     fn add(self, r: Rotation<F>) -> Self {
         Self((r.0 * self.0).normalize(), PhantomData)
@@ -269,6 +271,8 @@ impl<F> Add<Rotation<F>> for Orientation<F> {
 /// The rotation that turns `other` into `self`.
 impl<F> Sub for Orientation<F> {
     type Output = Rotation<F>;
+    // The difference of orientations is a quaternion quotient.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     fn sub(self, other: Self) -> Rotation<F> {
         Rotation((self.0 * other.0.conjugate()).normalize(), PhantomData)
