@@ -229,8 +229,13 @@ impl Fixtures {
         let motions = (0..CHAIN)
             .map(|_| {
                 let axis = rng.vec3().normalize_or(GVec3::Y);
+                // Through the typed constructor (which renormalizes), so that
+                // both variants start from bit-identical quaternions.
+                let rotation =
+                    Rotation::<Model>::from_glam(Quat::from_axis_angle(axis, rng.signed()))
+                        .unwrap();
                 GlamRigid {
-                    rotation: Quat::from_axis_angle(axis, rng.signed()),
+                    rotation: rotation.to_glam(),
                     translation: 0.01 * rng.vec3(),
                 }
             })
@@ -382,6 +387,7 @@ fn zero_cost(c: &mut Criterion) {
 fn interleaved(rounds: usize) {
     let mut fx = Fixtures::new();
     let motions = fx.typed_motions();
+    check_equal_results(&mut fx, &motions);
     println!("\ninterleaved typed/glam, {rounds} rounds per kernel");
     println!(
         "{:<34} {:>12} {:>12} {:>8} {:>8}",
