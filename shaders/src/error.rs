@@ -43,15 +43,28 @@ pub enum MeshError {
 impl fmt::Display for MeshError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::IndexOutOfRange { triangle, index, vertex_count } => write!(
+            Self::IndexOutOfRange {
+                triangle,
+                index,
+                vertex_count,
+            } => write!(
                 f,
                 "triangle {triangle} uses vertex index {index}, but the mesh has only {vertex_count} vertices"
             ),
-            Self::NonFinitePosition { vertex } => write!(f, "vertex {vertex} has a NaN or infinite position"),
-            Self::NonFiniteAttribute { attribute, vertex } => {
-                write!(f, "vertex {vertex} has a NaN or infinite value in {attribute}")
+            Self::NonFinitePosition { vertex } => {
+                write!(f, "vertex {vertex} has a NaN or infinite position")
             }
-            Self::AttributeLength { attribute, len, vertex_count } => write!(
+            Self::NonFiniteAttribute { attribute, vertex } => {
+                write!(
+                    f,
+                    "vertex {vertex} has a NaN or infinite value in {attribute}"
+                )
+            }
+            Self::AttributeLength {
+                attribute,
+                len,
+                vertex_count,
+            } => write!(
                 f,
                 "{attribute} has {len} entries but the mesh has {vertex_count} vertices"
             ),
@@ -119,13 +132,22 @@ impl fmt::Display for ImageError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::InvalidSize { width, height } => {
-                write!(f, "invalid image size {width}×{height}: both sides must be at least 1")
+                write!(
+                    f,
+                    "invalid image size {width}×{height}: both sides must be at least 1"
+                )
             }
             Self::BufferLength { expected, actual } => {
                 write!(f, "pixel buffer has {actual} pixels, expected {expected}")
             }
-            Self::Png { path: Some(p), message } => write!(f, "{}: PNG error: {message}", p.display()),
-            Self::Png { path: None, message } => write!(f, "PNG error: {message}"),
+            Self::Png {
+                path: Some(p),
+                message,
+            } => write!(f, "{}: PNG error: {message}", p.display()),
+            Self::Png {
+                path: None,
+                message,
+            } => write!(f, "PNG error: {message}"),
             Self::Io { path, source } => write!(f, "{}: {source}", path.display()),
         }
     }
@@ -180,20 +202,32 @@ impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::EmptyViewport { width, height } => {
-                write!(f, "camera viewport is {width}×{height}: both sides must be at least 1 pixel")
+                write!(
+                    f,
+                    "camera viewport is {width}×{height}: both sides must be at least 1 pixel"
+                )
             }
             Self::InvalidCamera(msg) => write!(f, "invalid camera: {msg}"),
             Self::TooManyLights { count, max } => {
-                write!(f, "scene has {count} lights; the shaders support at most {max}")
+                write!(
+                    f,
+                    "scene has {count} lights; the shaders support at most {max}"
+                )
             }
             Self::InvalidLight { light } => {
                 write!(f, "light {light} has a NaN, infinite or negative parameter")
             }
             Self::InvalidTransform { instance } => {
-                write!(f, "instance {instance} has a singular or non-finite model transform")
+                write!(
+                    f,
+                    "instance {instance} has a singular or non-finite model transform"
+                )
             }
             Self::MissingTexture { instance } => {
-                write!(f, "instance {instance} uses textured shading but its material has no texture")
+                write!(
+                    f,
+                    "instance {instance} uses textured shading but its material has no texture"
+                )
             }
         }
     }

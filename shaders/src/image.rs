@@ -42,26 +42,51 @@ impl Image {
     /// An image filled with `fill`; both sides in `1..=MAX_IMAGE_SIDE`.
     pub fn new(width: u32, height: u32, fill: Color<Srgba8>) -> Result<Self, ImageError> {
         let n = check_size(width, height)?;
-        Ok(Self { width, height, pixels: vec![fill; n] })
+        Ok(Self {
+            width,
+            height,
+            pixels: vec![fill; n],
+        })
     }
 
     /// An image from its pixels, row-major from the top-left.
-    pub fn from_pixels(width: u32, height: u32, pixels: Vec<Color<Srgba8>>) -> Result<Self, ImageError> {
+    pub fn from_pixels(
+        width: u32,
+        height: u32,
+        pixels: Vec<Color<Srgba8>>,
+    ) -> Result<Self, ImageError> {
         let n = check_size(width, height)?;
         if pixels.len() != n {
-            return Err(ImageError::BufferLength { expected: n, actual: pixels.len() });
+            return Err(ImageError::BufferLength {
+                expected: n,
+                actual: pixels.len(),
+            });
         }
-        Ok(Self { width, height, pixels })
+        Ok(Self {
+            width,
+            height,
+            pixels,
+        })
     }
 
     /// An image from tightly packed RGBA8 bytes.
     pub fn from_rgba8(width: u32, height: u32, bytes: &[u8]) -> Result<Self, ImageError> {
         let n = check_size(width, height)?;
         if bytes.len() != 4 * n {
-            return Err(ImageError::BufferLength { expected: n, actual: bytes.len() / 4 });
+            return Err(ImageError::BufferLength {
+                expected: n,
+                actual: bytes.len() / 4,
+            });
         }
-        let pixels = bytes.chunks_exact(4).map(|c| Color::<Srgba8>::new(c[0], c[1], c[2], c[3])).collect();
-        Ok(Self { width, height, pixels })
+        let pixels = bytes
+            .chunks_exact(4)
+            .map(|c| Color::<Srgba8>::new(c[0], c[1], c[2], c[3]))
+            .collect();
+        Ok(Self {
+            width,
+            height,
+            pixels,
+        })
     }
 
     /// Width in pixels.
@@ -99,7 +124,10 @@ impl Image {
 
     /// Encodes as an 8-bit RGBA PNG tagged sRGB.
     pub fn encode_png(&self) -> Result<Vec<u8>, ImageError> {
-        let png_err = |e: png::EncodingError| ImageError::Png { path: None, message: e.to_string() };
+        let png_err = |e: png::EncodingError| ImageError::Png {
+            path: None,
+            message: e.to_string(),
+        };
         let mut out = Vec::new();
         let mut encoder = png::Encoder::new(&mut out, self.width, self.height);
         encoder.set_color(png::ColorType::Rgba);
@@ -114,7 +142,10 @@ impl Image {
     /// Decodes a PNG of any colour type and bit depth into RGBA8. Pixel
     /// values are taken as sRGB-encoded (gamma chunks are not applied).
     pub fn decode_png(bytes: &[u8]) -> Result<Self, ImageError> {
-        let png_err = |e: png::DecodingError| ImageError::Png { path: None, message: e.to_string() };
+        let png_err = |e: png::DecodingError| ImageError::Png {
+            path: None,
+            message: e.to_string(),
+        };
         let mut decoder = png::Decoder::new(Cursor::new(bytes));
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
         let mut reader = decoder.read_info().map_err(png_err)?;
@@ -133,7 +164,10 @@ impl Image {
             png::ColorType::Rgb => 3,
             png::ColorType::Rgba => 4,
             png::ColorType::Indexed => {
-                return Err(ImageError::Png { path: None, message: "palette was not expanded".into() });
+                return Err(ImageError::Png {
+                    path: None,
+                    message: "palette was not expanded".into(),
+                });
             }
         };
         let mut pixels = Vec::with_capacity(info.width as usize * info.height as usize);
@@ -156,21 +190,29 @@ impl Image {
     pub fn save_png(&self, path: impl AsRef<Path>) -> Result<(), ImageError> {
         let path = path.as_ref();
         let bytes = self.encode_png().map_err(|e| with_path(e, path))?;
-        std::fs::write(path, bytes).map_err(|source| ImageError::Io { path: path.to_owned(), source })
+        std::fs::write(path, bytes).map_err(|source| ImageError::Io {
+            path: path.to_owned(),
+            source,
+        })
     }
 
     /// Reads a PNG file.
     pub fn load_png(path: impl AsRef<Path>) -> Result<Self, ImageError> {
         let path = path.as_ref();
-        let bytes =
-            std::fs::read(path).map_err(|source| ImageError::Io { path: path.to_owned(), source })?;
+        let bytes = std::fs::read(path).map_err(|source| ImageError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
         Self::decode_png(&bytes).map_err(|e| with_path(e, path))
     }
 }
 
 fn with_path(e: ImageError, path: &Path) -> ImageError {
     match e {
-        ImageError::Png { message, .. } => ImageError::Png { path: Some(path.to_owned()), message },
+        ImageError::Png { message, .. } => ImageError::Png {
+            path: Some(path.to_owned()),
+            message,
+        },
         other => other,
     }
 }

@@ -102,7 +102,9 @@ impl<S, D> PartialEq for GpuNormalMatrix<S, D> {
 }
 impl<S, D> core::fmt::Debug for GpuNormalMatrix<S, D> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("GpuNormalMatrix").field("columns", &self.columns).finish()
+        f.debug_struct("GpuNormalMatrix")
+            .field("columns", &self.columns)
+            .finish()
     }
 }
 
@@ -153,7 +155,10 @@ pub trait WgslStruct: WgslType {
     fn declaration() -> String {
         let mut s = format!("struct {} {{\n", Self::NAME);
         for m in Self::members() {
-            let loc = m.location.map(|l| format!("@location({l}) ")).unwrap_or_default();
+            let loc = m
+                .location
+                .map(|l| format!("@location({l}) "))
+                .unwrap_or_default();
             let _ = writeln!(s, "    {loc}{}: {},", m.name, m.wgsl_type);
         }
         s.push_str("}\n");

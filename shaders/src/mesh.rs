@@ -7,9 +7,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use typed_math::{Color, LinearRgba, Model, Normal3, Point2, Point3};
 
+use crate::Uv;
 use crate::error::MeshError;
 use crate::uniforms::Vertex;
-use crate::Uv;
 
 pub use obj::{load_obj, parse_obj};
 
@@ -74,7 +74,11 @@ impl Mesh {
         let n = positions.len();
         for (t, tri) in triangles.iter().enumerate() {
             if let Some(&index) = tri.iter().find(|&&i| i as usize >= n) {
-                return Err(MeshError::IndexOutOfRange { triangle: t, index, vertex_count: n });
+                return Err(MeshError::IndexOutOfRange {
+                    triangle: t,
+                    index,
+                    vertex_count: n,
+                });
             }
         }
         let normals = smooth_normals(&positions, &triangles);
@@ -92,7 +96,10 @@ impl Mesh {
     pub fn with_normals(mut self, normals: Vec<Normal3<Model>>) -> Result<Self, MeshError> {
         self.check_len("normals", normals.len())?;
         if let Some(i) = normals.iter().position(|n| !n.is_finite()) {
-            return Err(MeshError::NonFiniteAttribute { attribute: "normals", vertex: i });
+            return Err(MeshError::NonFiniteAttribute {
+                attribute: "normals",
+                vertex: i,
+            });
         }
         self.normals = normals;
         self.id = MeshId::next();
@@ -103,7 +110,10 @@ impl Mesh {
     pub fn with_uvs(mut self, uvs: Vec<Point2<Uv>>) -> Result<Self, MeshError> {
         self.check_len("uvs", uvs.len())?;
         if let Some(i) = uvs.iter().position(|uv| !uv.is_finite()) {
-            return Err(MeshError::NonFiniteAttribute { attribute: "uvs", vertex: i });
+            return Err(MeshError::NonFiniteAttribute {
+                attribute: "uvs",
+                vertex: i,
+            });
         }
         self.uvs = uvs;
         self.id = MeshId::next();
@@ -114,7 +124,10 @@ impl Mesh {
     pub fn with_colors(mut self, colors: Vec<Color<LinearRgba>>) -> Result<Self, MeshError> {
         self.check_len("colors", colors.len())?;
         if let Some(i) = colors.iter().position(|c| !c.is_finite()) {
-            return Err(MeshError::NonFiniteAttribute { attribute: "colors", vertex: i });
+            return Err(MeshError::NonFiniteAttribute {
+                attribute: "colors",
+                vertex: i,
+            });
         }
         self.colors = Some(colors);
         self.id = MeshId::next();
@@ -125,7 +138,11 @@ impl Mesh {
         if len == self.positions.len() {
             Ok(())
         } else {
-            Err(MeshError::AttributeLength { attribute, len, vertex_count: self.positions.len() })
+            Err(MeshError::AttributeLength {
+                attribute,
+                len,
+                vertex_count: self.positions.len(),
+            })
         }
     }
 
@@ -189,6 +206,9 @@ pub fn smooth_normals(positions: &[Point3<Model>], triangles: &[[u32; 3]]) -> Ve
         }
     }
     sums.into_iter()
-        .map(|n| n.normalize().map_or(Normal3::new(0.0, 1.0, 0.0), |d| d.to_normal()))
+        .map(|n| {
+            n.normalize()
+                .map_or(Normal3::new(0.0, 1.0, 0.0), |d| d.to_normal())
+        })
         .collect()
 }

@@ -79,7 +79,11 @@ impl Camera {
         let camera = Self {
             view,
             position: eye,
-            projection: Projection::Perspective { fov_y, near: 0.1, far: 100.0 },
+            projection: Projection::Perspective {
+                fov_y,
+                near: 0.1,
+                far: 100.0,
+            },
             width,
             height,
         };
@@ -90,7 +94,12 @@ impl Camera {
     /// The same camera with other near and far planes.
     pub fn with_depth_range(mut self, near: f32, far: f32) -> Self {
         match &mut self.projection {
-            Projection::Perspective { near: n, far: f, .. } | Projection::Orthographic { near: n, far: f, .. } => {
+            Projection::Perspective {
+                near: n, far: f, ..
+            }
+            | Projection::Orthographic {
+                near: n, far: f, ..
+            } => {
                 (*n, *f) = (near, far);
             }
         }
@@ -105,7 +114,10 @@ impl Camera {
     /// The projection matrix, checked.
     pub fn view_to_clip(&self) -> Result<Mat4<View, Clip>, SceneError> {
         if self.width == 0 || self.height == 0 {
-            return Err(SceneError::EmptyViewport { width: self.width, height: self.height });
+            return Err(SceneError::EmptyViewport {
+                width: self.width,
+                height: self.height,
+            });
         }
         let aspect = self.aspect();
         match self.projection {
@@ -129,7 +141,9 @@ impl Camera {
     /// World → clip: projection after view.
     pub fn world_to_clip(&self) -> Result<Mat4<World, Clip>, SceneError> {
         if !self.view.is_finite() || !self.position.is_finite() {
-            return Err(SceneError::InvalidCamera("view transform is not finite".into()));
+            return Err(SceneError::InvalidCamera(
+                "view transform is not finite".into(),
+            ));
         }
         Ok(self.view.then(self.view_to_clip()?))
     }
@@ -162,7 +176,11 @@ pub enum Light {
 impl Light {
     fn uniform(&self) -> LightUniform {
         match *self {
-            Light::Directional { direction, color, intensity } => LightUniform {
+            Light::Directional {
+                direction,
+                color,
+                intensity,
+            } => LightUniform {
                 position: Point3::ORIGIN,
                 kind: LIGHT_DIRECTIONAL,
                 to_light: -direction.to_vec(),
@@ -170,7 +188,11 @@ impl Light {
                 color,
                 _pad: 0.0,
             },
-            Light::Point { position, color, intensity } => LightUniform {
+            Light::Point {
+                position,
+                color,
+                intensity,
+            } => LightUniform {
                 position,
                 kind: LIGHT_POINT,
                 to_light: Vec3::ZERO,
@@ -182,11 +204,22 @@ impl Light {
     }
     fn is_valid(&self) -> bool {
         let (color, intensity, pos_ok) = match *self {
-            Light::Directional { color, intensity, direction } => (color, intensity, direction.is_finite()),
-            Light::Point { color, intensity, position } => (color, intensity, position.is_finite()),
+            Light::Directional {
+                color,
+                intensity,
+                direction,
+            } => (color, intensity, direction.is_finite()),
+            Light::Point {
+                color,
+                intensity,
+                position,
+            } => (color, intensity, position.is_finite()),
         };
         let c = color.to_array();
-        pos_ok && intensity.is_finite() && intensity >= 0.0 && c.iter().all(|v| v.is_finite() && *v >= 0.0)
+        pos_ok
+            && intensity.is_finite()
+            && intensity >= 0.0
+            && c.iter().all(|v| v.is_finite() && *v >= 0.0)
     }
 }
 
@@ -209,8 +242,14 @@ pub enum Shading {
 
 impl Shading {
     /// Every shading model, for iteration in tests and pipeline caches.
-    pub const ALL: [Shading; 6] =
-        [Self::Unlit, Self::Lambert, Self::BlinnPhong, Self::Textured, Self::Normals, Self::Depth];
+    pub const ALL: [Shading; 6] = [
+        Self::Unlit,
+        Self::Lambert,
+        Self::BlinnPhong,
+        Self::Textured,
+        Self::Normals,
+        Self::Depth,
+    ];
 }
 
 /// How a fragment's colour combines with the colour already in the target,
@@ -258,7 +297,10 @@ impl Material {
     }
     /// A textured material.
     pub fn textured(texture: Arc<Texture>) -> Self {
-        Self { texture: Some(texture), ..Self::new(Shading::Textured, Color::<LinearRgba>::WHITE) }
+        Self {
+            texture: Some(texture),
+            ..Self::new(Shading::Textured, Color::<LinearRgba>::WHITE)
+        }
     }
     /// The same material with another blend mode.
     pub fn with_blend(mut self, blend: Blend) -> Self {
@@ -339,7 +381,10 @@ impl Scene {
     pub fn validate(&self) -> Result<(), SceneError> {
         self.camera.world_to_clip()?;
         if self.lights.len() > MAX_LIGHTS {
-            return Err(SceneError::TooManyLights { count: self.lights.len(), max: MAX_LIGHTS });
+            return Err(SceneError::TooManyLights {
+                count: self.lights.len(),
+                max: MAX_LIGHTS,
+            });
         }
         if let Some(light) = self.lights.iter().position(|l| !l.is_valid()) {
             return Err(SceneError::InvalidLight { light });

@@ -5,8 +5,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use typed_math::{Color, LinearRgba, Point2};
 
-use crate::image::Image;
 use crate::Uv;
+use crate::image::Image;
 
 /// How texels are combined between texel centres.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -79,8 +79,18 @@ impl Clone for Texture {
 impl Texture {
     /// A texture of `image` sampled with `filter` and `address`.
     pub fn new(image: Image, filter: FilterMode, address: AddressMode) -> Self {
-        let linear = image.pixels().iter().map(|p| p.to_linear().to_glam()).collect();
-        Self { id: TextureId::next(), image, linear, filter, address }
+        let linear = image
+            .pixels()
+            .iter()
+            .map(|p| p.to_linear().to_glam())
+            .collect();
+        Self {
+            id: TextureId::next(),
+            image,
+            linear,
+            filter,
+            address,
+        }
     }
 
     /// Identity of the texture's contents.

@@ -1,7 +1,9 @@
 //! The structs shared by host and shaders: one vertex format and the
 //! per-frame and per-instance uniforms, declared once for Rust and WGSL.
 
-use typed_math::{Clip, Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Vec3, World};
+use typed_math::{
+    Clip, Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Vec3, World,
+};
 
 use crate::Uv;
 use crate::layout::GpuNormalMatrix;

@@ -11,10 +11,15 @@ pub const WGSL: &str = include_str!("blinn_phong.wgsl");
 
 /// The CPU fragment stage.
 #[inline]
-pub fn fragment(frame: &FrameUniforms, instance: &InstanceUniforms, v: &Varyings) -> Color<LinearRgba> {
+pub fn fragment(
+    frame: &FrameUniforms,
+    instance: &InstanceUniforms,
+    v: &Varyings,
+) -> Color<LinearRgba> {
     let albedo = instance.base_color * v.color;
     let n = unit_normal(v.world_normal);
     let light = light_surface(frame, instance, v.world_position, n, true);
-    let rgb = albedo.without_alpha() * (frame.ambient + light.diffuse) + instance.specular * light.specular;
+    let rgb = albedo.without_alpha() * (frame.ambient + light.diffuse)
+        + instance.specular * light.specular;
     rgb.with_alpha(albedo.a())
 }

@@ -11,7 +11,11 @@ pub const WGSL: &str = include_str!("lambert.wgsl");
 
 /// The CPU fragment stage.
 #[inline]
-pub fn fragment(frame: &FrameUniforms, instance: &InstanceUniforms, v: &Varyings) -> Color<LinearRgba> {
+pub fn fragment(
+    frame: &FrameUniforms,
+    instance: &InstanceUniforms,
+    v: &Varyings,
+) -> Color<LinearRgba> {
     let albedo = instance.base_color * v.color;
     let n = unit_normal(v.world_normal);
     let light = light_surface(frame, instance, v.world_position, n, false);

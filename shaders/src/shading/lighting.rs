@@ -9,7 +9,11 @@ use crate::uniforms::{FrameUniforms, InstanceUniforms, LIGHT_POINT, MAX_LIGHTS};
 #[inline(always)]
 pub fn safe_normalize(v: Vec3<World>) -> Vec3<World> {
     let len2 = v.dot(v);
-    if len2 > 0.0 { v / len2.sqrt() } else { Vec3::ZERO }
+    if len2 > 0.0 {
+        v / len2.sqrt()
+    } else {
+        Vec3::ZERO
+    }
 }
 
 /// The summed light arriving at a surface point.
@@ -31,7 +35,10 @@ pub fn light_surface(
     n: Vec3<World>,
     with_specular: bool,
 ) -> Lighting {
-    let mut result = Lighting { diffuse: Color::<LinearRgb>::BLACK, specular: Color::<LinearRgb>::BLACK };
+    let mut result = Lighting {
+        diffuse: Color::<LinearRgb>::BLACK,
+        specular: Color::<LinearRgb>::BLACK,
+    };
     let to_eye = safe_normalize(frame.camera_position - p);
     let count = (frame.light_count as usize).min(MAX_LIGHTS);
     for light in &frame.lights[..count] {

@@ -23,15 +23,18 @@ pub mod normals;
 pub mod textured;
 pub mod unlit;
 
-use typed_math::{Affine, ClipPoint, Color, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3, World};
+use typed_math::{
+    Affine, ClipPoint, Color, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3, World,
+};
 
+use crate::Uv;
 use crate::layout::WgslStruct;
 use crate::scene::Shading;
 use crate::texture::Texture;
 use crate::uniforms::{
-    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS, Vertex,
+    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
+    Vertex,
 };
-use crate::Uv;
 
 /// What the vertex stage hands to the fragment stage, interpolated across
 /// the triangle (the WGSL `VertexOutput` minus the position).
@@ -158,7 +161,11 @@ pub fn wgsl_source(shading: Shading) -> String {
         Shading::Normals => normals::WGSL,
         Shading::Depth => depth::WGSL,
     };
-    format!("{}\n{}\n{model}", wgsl_declarations(), include_str!("common.wgsl"))
+    format!(
+        "{}\n{}\n{model}",
+        wgsl_declarations(),
+        include_str!("common.wgsl")
+    )
 }
 
 /// The generated part of every shader: constants and the shared structs,
