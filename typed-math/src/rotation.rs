@@ -256,6 +256,8 @@ impl<F> Orientation<F> {
 /// Turning an orientation by a rotation (applied in `F`).
 impl<F> Add<Rotation<F>> for Orientation<F> {
     type Output = Self;
+    // Turning is quaternion multiplication.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn add(self, r: Rotation<F>) -> Self {
@@ -265,6 +267,8 @@ impl<F> Add<Rotation<F>> for Orientation<F> {
 /// The rotation that turns `other` into `self`.
 impl<F> Sub for Orientation<F> {
     type Output = Rotation<F>;
+    // The difference of orientations is a quaternion quotient.
+    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn sub(self, other: Self) -> Rotation<F> {
