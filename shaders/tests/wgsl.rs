@@ -17,7 +17,8 @@ fn parse_and_validate(source: &str) -> Result<naga::Module, String> {
 
 fn module(shading: Shading) -> naga::Module {
     let source = wgsl_source(shading);
-    parse_and_validate(&source).unwrap_or_else(|e| panic!("{shading:?} shader is invalid:\n{e}\n{source}"))
+    parse_and_validate(&source)
+        .unwrap_or_else(|e| panic!("{shading:?} shader is invalid:\n{e}\n{source}"))
 }
 
 /// Compares the Rust layout of `T` with naga's layout of the WGSL struct of
@@ -35,7 +36,12 @@ fn check_layout<T: WgslStruct>(module: &naga::Module) -> Result<(), String> {
         .ok_or_else(|| format!("struct {} not found in the shader", T::NAME))?;
     let rust = T::members();
     if rust.len() != members.len() {
-        return Err(format!("{}: Rust has {} fields, WGSL {}", T::NAME, rust.len(), members.len()));
+        return Err(format!(
+            "{}: Rust has {} fields, WGSL {}",
+            T::NAME,
+            rust.len(),
+            members.len()
+        ));
     }
     for (r, w) in rust.iter().zip(members) {
         let wname = w.name.as_deref().unwrap_or("?");
@@ -50,7 +56,11 @@ fn check_layout<T: WgslStruct>(module: &naga::Module) -> Result<(), String> {
         }
     }
     if size_of::<T>() as u32 != span {
-        return Err(format!("{}: Rust size {}, WGSL size {span}", T::NAME, size_of::<T>()));
+        return Err(format!(
+            "{}: Rust size {}, WGSL size {span}",
+            T::NAME,
+            size_of::<T>()
+        ));
     }
     Ok(())
 }
@@ -59,9 +69,19 @@ fn check_layout<T: WgslStruct>(module: &naga::Module) -> Result<(), String> {
 fn every_shading_model_validates_with_both_entry_points() {
     for shading in Shading::ALL {
         let m = module(shading);
-        let stages: Vec<_> = m.entry_points.iter().map(|e| (e.name.as_str(), e.stage)).collect();
-        assert!(stages.contains(&("vs_main", naga::ShaderStage::Vertex)), "{shading:?}: {stages:?}");
-        assert!(stages.contains(&("fs_main", naga::ShaderStage::Fragment)), "{shading:?}: {stages:?}");
+        let stages: Vec<_> = m
+            .entry_points
+            .iter()
+            .map(|e| (e.name.as_str(), e.stage))
+            .collect();
+        assert!(
+            stages.contains(&("vs_main", naga::ShaderStage::Vertex)),
+            "{shading:?}: {stages:?}"
+        );
+        assert!(
+            stages.contains(&("fs_main", naga::ShaderStage::Fragment)),
+            "{shading:?}: {stages:?}"
+        );
     }
 }
 
@@ -127,7 +147,10 @@ fn a_mismatched_struct_is_caught() {
     );
     let module = parse_and_validate(&source).unwrap();
     let err = check_layout::<Misaligned>(&module).unwrap_err();
-    assert!(err.contains("`b` at offset 4") && err.contains("offset 16"), "{err}");
+    assert!(
+        err.contains("`b` at offset 4") && err.contains("offset 16"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -141,7 +164,10 @@ fn hand_written_wgsl_referring_to_a_missing_field_fails_validation() {
 #[test]
 fn generated_declarations_are_what_the_shaders_see() {
     let decl = shaders::shading::wgsl_declarations();
-    assert!(decl.contains("struct InstanceUniforms {\n    model_to_clip: mat4x4<f32>,"), "{decl}");
+    assert!(
+        decl.contains("struct InstanceUniforms {\n    model_to_clip: mat4x4<f32>,"),
+        "{decl}"
+    );
     assert!(decl.contains("normal_matrix: mat3x3<f32>,"), "{decl}");
     assert!(decl.contains("lights: array<LightUniform, 8>,"), "{decl}");
     assert!(decl.contains("@location(0) position: vec3<f32>,"), "{decl}");

@@ -47,7 +47,7 @@ pub fn light_surface(
         if light.kind == LIGHT_POINT {
             let d = light.position - p;
             l = safe_normalize(d);
-            radiance = radiance / (1.0 + d.dot(d));
+            radiance /= 1.0 + d.dot(d);
         }
         let n_dot_l = n.dot(l).max(0.0);
         result.diffuse += radiance * n_dot_l;

@@ -1,0 +1,63 @@
+//! The rasterizer's errors.
+
+use std::fmt;
+
+/// Why a draw call or target could not be made. Non-finite or degenerate
+/// geometry is not an error: it is culled and counted in [`Stats`](crate::Stats).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DrawError {
+    /// A target side is zero or too large.
+    InvalidTargetSize {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
+    /// The index buffer's length is not a multiple of the primitive size.
+    IndexCount {
+        /// Number of indices.
+        count: usize,
+        /// Indices per primitive (3 for triangles, 2 for lines).
+        per_primitive: usize,
+    },
+    /// An index refers past the end of the vertex buffer.
+    IndexOutOfRange {
+        /// Position in the index buffer.
+        position: usize,
+        /// The index.
+        index: u32,
+        /// Number of vertices.
+        vertex_count: usize,
+    },
+    /// A thread pool could not be built.
+    ThreadPool(String),
+}
+
+impl fmt::Display for DrawError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidTargetSize { width, height } => write!(
+                f,
+                "invalid render target size {width}×{height}: both sides must be between 1 and {}",
+                shaders::image::MAX_IMAGE_SIDE
+            ),
+            Self::IndexCount { count, per_primitive } => write!(
+                f,
+                "{count} indices do not form whole primitives of {per_primitive} indices"
+            ),
+            Self::IndexOutOfRange { position, index, vertex_count } => write!(
+                f,
+                "index {index} at position {position} is out of range: the vertex buffer has {vertex_count} vertices"
+            ),
+            Self::ThreadPool(msg) => write!(f, "cannot create the rasterizer's thread pool: {msg}"),
+        }
+    }
+}
+
+impl std::error::Error for DrawError {}
+
+impl From<DrawError> for shaders::RenderError {
+    fn from(e: DrawError) -> Self {
+        shaders::RenderError::Backend { backend: "soft-raster", message: e.to_string() }
+    }
+}

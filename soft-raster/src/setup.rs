@@ -1,0 +1,149 @@
+//! Perspective divide, viewport, face culling and fixed-point triangle
+//! setup (8 sub-pixel bits, edge functions with the top-left rule).
+
+use typed_math::{ClipPoint, Mat4, Ndc, Point3, Screen};
+
+use crate::state::{CullMode, FrontFace};
+
+/// Sub-pixel precision: 8 bits, as in the DESIGN conventions.
+pub(crate) const SUBPIXEL_BITS: u32 = 8;
+/// One pixel in fixed-point units.
+pub(crate) const ONE: i64 = 1 << SUBPIXEL_BITS;
+/// Offset of a pixel centre in fixed-point units.
+pub(crate) const HALF: i64 = ONE / 2;
+
+/// Largest |screen coordinate| in pixels the guard band allows: with 8
+/// sub-pixel bits, edge-function products stay below 2^60.
+pub(crate) const MAX_SCREEN: f32 = (1 << 20) as f32;
+
+/// The guard band in NDC units for a `width × height` viewport.
+pub(crate) fn guard_band(width: u32, height: u32) -> f32 {
+    2.0 * MAX_SCREEN / width.max(height) as f32 - 1.0
+}
+
+/// A triangle ready for rasterization.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TriSetup {
+    /// Edge i (opposite vertex i): `E(X, Y) = a·X + b·Y + c` in fixed point;
+    /// inside when `E + bias ≥ 0`.
+    pub a: [i64; 3],
+    pub b: [i64; 3],
+    pub c: [i64; 3],
+    pub bias: [i64; 3],
+    /// Inclusive pixel bounding box, clamped to the target.
+    pub min_x: u32,
+    pub min_y: u32,
+    pub max_x: u32,
+    pub max_y: u32,
+    /// 1 / (twice the signed area), for barycentrics.
+    pub inv_area: f32,
+    pub z: [f32; 3],
+    pub inv_w: [f32; 3],
+    /// Vertex references: below the shaded-vertex count they index the
+    /// vertex stage's output, above it the chunk's clipped vertices.
+    pub verts: [u32; 3],
+    pub front_facing: bool,
+}
+
+/// Why setup produced no triangle.
+pub(crate) enum Rejected {
+    Facing,
+    Degenerate,
+    Outside,
+}
+
+/// Sets up the clipped triangle `p` (clip positions, all with w > 0 and
+/// inside the guard band) with vertex references `verts`.
+#[inline]
+pub(crate) fn setup(
+    p: [ClipPoint; 3],
+    mut verts: [u32; 3],
+    viewport: &Mat4<Ndc, Screen>,
+    (width, height): (u32, u32),
+    cull: CullMode,
+    front_face: FrontFace,
+) -> Result<TriSetup, Rejected> {
+    let mut fx = [0i64; 3];
+    let mut fy = [0i64; 3];
+    let mut z = [0f32; 3];
+    let mut inv_w = [0f32; 3];
+    for i in 0..3 {
+        let ndc = p[i].perspective_divide().ok_or(Rejected::Degenerate)?;
+        let s: Point3<Screen> = *viewport * ndc;
+        fx[i] = (s.x() * ONE as f32).round() as i64;
+        fy[i] = (s.y() * ONE as f32).round() as i64;
+        z[i] = s.z();
+        inv_w[i] = 1.0 / p[i].w();
+    }
+    // Twice the signed area in screen space (+y down): negative for
+    // triangles counter-clockwise in NDC (+y up).
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fy[1] - fy[0]) * (fx[2] - fx[0]);
+    if area == 0 {
+        return Err(Rejected::Degenerate);
+    }
+    let front_facing = match front_face {
+        FrontFace::Ccw => area < 0,
+        FrontFace::Cw => area > 0,
+    };
+    match cull {
+        CullMode::Back if !front_facing => return Err(Rejected::Facing),
+        CullMode::Front if front_facing => return Err(Rejected::Facing),
+        _ => {}
+    }
+    let area = if area < 0 {
+        // Rasterize with positive orientation: swap vertices 1 and 2.
+        fx.swap(1, 2);
+        fy.swap(1, 2);
+        z.swap(1, 2);
+        inv_w.swap(1, 2);
+        verts.swap(1, 2);
+        -area
+    } else {
+        area
+    };
+
+    let min_x = fx.iter().min().copied().unwrap_or(0);
+    let max_x = fx.iter().max().copied().unwrap_or(0);
+    let min_y = fy.iter().min().copied().unwrap_or(0);
+    let max_y = fy.iter().max().copied().unwrap_or(0);
+    // Pixels whose centre (i + 0.5) can lie inside [min, max].
+    let px0 = ((min_x - HALF + ONE - 1) >> SUBPIXEL_BITS).max(0);
+    let py0 = ((min_y - HALF + ONE - 1) >> SUBPIXEL_BITS).max(0);
+    let px1 = ((max_x - HALF) >> SUBPIXEL_BITS).min(width as i64 - 1);
+    let py1 = ((max_y - HALF) >> SUBPIXEL_BITS).min(height as i64 - 1);
+    if px0 > px1 || py0 > py1 {
+        return Err(Rejected::Outside);
+    }
+
+    let mut a = [0i64; 3];
+    let mut b = [0i64; 3];
+    let mut c = [0i64; 3];
+    let mut bias = [0i64; 3];
+    for i in 0..3 {
+        // Edge i runs from vertex i+1 to vertex i+2.
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let (dx, dy) = (fx[k] - fx[j], fy[k] - fy[j]);
+        a[i] = -dy;
+        b[i] = dx;
+        c[i] = dy * fx[j] - dx * fy[j];
+        // Top-left rule (+y down, positive orientation): left edges go up,
+        // top edges are horizontal going right. Others exclude their pixels.
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        bias[i] = if top_left { 0 } else { -1 };
+    }
+    Ok(TriSetup {
+        a,
+        b,
+        c,
+        bias,
+        min_x: px0 as u32,
+        min_y: py0 as u32,
+        max_x: px1 as u32,
+        max_y: py1 as u32,
+        inv_area: 1.0 / area as f32,
+        z,
+        inv_w,
+        verts,
+        front_facing,
+    })
+}

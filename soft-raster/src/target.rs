@@ -1,0 +1,194 @@
+//! Render targets: a colour buffer (sRGB RGBA8 or linear f32) and a depth
+//! buffer, stored tile by tile so that tiles can be rendered in parallel
+//! with plain safe slices.
+
+use shaders::{Image, ImageError};
+use typed_math::{Color, LinearRgba, Srgba8};
+
+use crate::error::DrawError;
+use typed_math::srgb8_decode;
+
+/// Side of a square screen tile in pixels.
+pub const TILE: u32 = 64;
+const TILE_PIXELS: usize = (TILE * TILE) as usize;
+
+/// The colour encoding of a [`Target`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ColorFormat {
+    /// 8-bit sRGB-encoded RGBA, like `Rgba8UnormSrgb`: shading and blending
+    /// happen in linear light, values are encoded (rounded to nearest) on
+    /// write and decoded on read.
+    Rgba8Srgb,
+    /// 32-bit float linear RGBA, like `Rgba32Float`.
+    Rgba32Float,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) enum ColorTiles {
+    Srgb8(Vec<[u8; 4]>),
+    Linear(Vec<[f32; 4]>),
+}
+
+/// A colour + depth render target of `width × height` pixels.
+///
+/// Depth is `Depth32Float`-like: cleared to 1.0 by default, tested with the
+/// pipeline's compare function.
+#[derive(Clone, Debug)]
+pub struct Target {
+    width: u32,
+    height: u32,
+    tiles_x: u32,
+    tiles_y: u32,
+    pub(crate) color: ColorTiles,
+    pub(crate) depth: Vec<f32>,
+}
+
+/// A mutable view of one tile, handed to one rendering thread.
+pub(crate) struct TileMut<'a> {
+    /// Pixel rectangle of the tile, clipped to the target: [x0, x1) × [y0, y1).
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
+    pub color: ColorTileMut<'a>,
+    pub depth: &'a mut [f32],
+}
+
+pub(crate) enum ColorTileMut<'a> {
+    Srgb8(&'a mut [[u8; 4]]),
+    Linear(&'a mut [[f32; 4]]),
+}
+
+/// Index of pixel (x, y) within its tile.
+#[inline(always)]
+pub(crate) fn in_tile(x: u32, y: u32) -> usize {
+    ((y % TILE) * TILE + (x % TILE)) as usize
+}
+
+impl Target {
+    /// A target of the given size and format, colour cleared to transparent
+    /// black and depth to 1.0. Errors on a zero side or a side above
+    /// [`shaders::image::MAX_IMAGE_SIDE`].
+    pub fn new(width: u32, height: u32, format: ColorFormat) -> Result<Self, DrawError> {
+        let max = shaders::image::MAX_IMAGE_SIDE;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(DrawError::InvalidTargetSize { width, height });
+        }
+        let (tiles_x, tiles_y) = (width.div_ceil(TILE), height.div_ceil(TILE));
+        let n = (tiles_x * tiles_y) as usize * TILE_PIXELS;
+        let color = match format {
+            ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(vec![[0; 4]; n]),
+            ColorFormat::Rgba32Float => ColorTiles::Linear(vec![[0.0; 4]; n]),
+        };
+        Ok(Self { width, height, tiles_x, tiles_y, color, depth: vec![1.0; n] })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// The colour format.
+    pub fn format(&self) -> ColorFormat {
+        match self.color {
+            ColorTiles::Srgb8(_) => ColorFormat::Rgba8Srgb,
+            ColorTiles::Linear(_) => ColorFormat::Rgba32Float,
+        }
+    }
+    pub(crate) fn tiles_x(&self) -> u32 {
+        self.tiles_x
+    }
+    pub(crate) fn tile_count(&self) -> usize {
+        (self.tiles_x * self.tiles_y) as usize
+    }
+
+    /// Fills the colour buffer with `color` (encoded for sRGB targets) and
+    /// the depth buffer with `depth`.
+    pub fn clear(&mut self, color: Color<LinearRgba>, depth: f32) {
+        match &mut self.color {
+            ColorTiles::Srgb8(px) => px.fill(color.to_srgb8().to_array()),
+            ColorTiles::Linear(px) => px.fill(color.to_array()),
+        }
+        self.depth.fill(depth);
+    }
+
+    fn offset(&self, x: u32, y: u32) -> usize {
+        let tile = (y / TILE) * self.tiles_x + x / TILE;
+        tile as usize * TILE_PIXELS + in_tile(x, y)
+    }
+
+    /// The colour at pixel (x, y) in linear light, or `None` outside.
+    pub fn color_at(&self, x: u32, y: u32) -> Option<Color<LinearRgba>> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        let i = self.offset(x, y);
+        Some(match &self.color {
+            ColorTiles::Srgb8(px) => {
+                let [r, g, b, a] = px[i];
+                Color::<LinearRgba>::new(
+                    srgb8_decode(r),
+                    srgb8_decode(g),
+                    srgb8_decode(b),
+                    a as f32 / 255.0,
+                )
+            }
+            ColorTiles::Linear(px) => Color::<LinearRgba>::from_array(px[i]),
+        })
+    }
+
+    /// The depth at pixel (x, y), or `None` outside.
+    pub fn depth_at(&self, x: u32, y: u32) -> Option<f32> {
+        (x < self.width && y < self.height).then(|| self.depth[self.offset(x, y)])
+    }
+
+    /// The colour buffer as an RGBA8 sRGB image (linear targets are encoded,
+    /// rounding to nearest).
+    pub fn to_image(&self) -> Result<Image, ImageError> {
+        let mut pixels = Vec::with_capacity(self.width as usize * self.height as usize);
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let i = self.offset(x, y);
+                let [r, g, b, a] = match &self.color {
+                    ColorTiles::Srgb8(px) => px[i],
+                    ColorTiles::Linear(px) => Color::<LinearRgba>::from_array(px[i]).to_srgb8().to_array(),
+                };
+                pixels.push(Color::<Srgba8>::new(r, g, b, a));
+            }
+        }
+        Image::from_pixels(self.width, self.height, pixels)
+    }
+
+    /// Splits the target into independent mutable tiles, in tile order.
+    pub(crate) fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
+        let (w, h, tx) = (self.width, self.height, self.tiles_x);
+        let rect = move |t: usize| {
+            let (x0, y0) = ((t as u32 % tx) * TILE, (t as u32 / tx) * TILE);
+            (x0, y0, (x0 + TILE).min(w), (y0 + TILE).min(h))
+        };
+        let depth = self.depth.chunks_mut(TILE_PIXELS);
+        match &mut self.color {
+            ColorTiles::Srgb8(px) => px
+                .chunks_mut(TILE_PIXELS)
+                .zip(depth)
+                .enumerate()
+                .map(|(t, (c, d))| {
+                    let (x0, y0, x1, y1) = rect(t);
+                    TileMut { x0, y0, x1, y1, color: ColorTileMut::Srgb8(c), depth: d }
+                })
+                .collect(),
+            ColorTiles::Linear(px) => px
+                .chunks_mut(TILE_PIXELS)
+                .zip(depth)
+                .enumerate()
+                .map(|(t, (c, d))| {
+                    let (x0, y0, x1, y1) = rect(t);
+                    TileMut { x0, y0, x1, y1, color: ColorTileMut::Linear(c), depth: d }
+                })
+                .collect(),
+        }
+    }
+}
