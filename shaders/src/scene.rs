@@ -265,6 +265,15 @@ pub enum Blend {
     Additive,
 }
 
+impl Blend {
+    /// Whether fragments drawn with this blend mode write depth: opaque
+    /// surfaces do, blended ones only test against it (both backends follow
+    /// this rule).
+    pub fn writes_depth(self) -> bool {
+        matches!(self, Blend::Replace)
+    }
+}
+
 /// The surface properties of an instance.
 #[derive(Clone, Debug)]
 pub struct Material {

@@ -25,7 +25,8 @@ pub(crate) fn outcode(p: ClipPoint, guard: f32) -> u8 {
     let d = distances(p, guard);
     let mut code = 0;
     for (i, di) in d.iter().enumerate() {
-        if !(*di >= 0.0) {
+        // NaN distances count as outside.
+        if di.is_nan() || *di < 0.0 {
             code |= 1 << i;
         }
     }
@@ -77,7 +78,8 @@ mod tests {
         // One vertex behind the camera (z < 0, w < 0), two in front.
         let tri = [v(0.0, -1.0, -0.5), v(-1.0, 0.5, 1.0), v(1.0, 0.5, 1.0)];
         let (mut out, mut scratch) = (Vec::new(), Vec::new());
-        clip_polygon(tri, 1.0, &mut out, &mut scratch);
+        // A wide guard band isolates the near plane: two edges cross it.
+        clip_polygon(tri, 100.0, &mut out, &mut scratch);
         assert_eq!(out.len(), 4);
         for (p, _) in &out {
             assert!(p.z() >= -1e-6 && p.w() > 0.0, "{p:?}");

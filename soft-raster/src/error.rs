@@ -41,11 +41,18 @@ impl fmt::Display for DrawError {
                 "invalid render target size {width}×{height}: both sides must be between 1 and {}",
                 shaders::image::MAX_IMAGE_SIDE
             ),
-            Self::IndexCount { count, per_primitive } => write!(
+            Self::IndexCount {
+                count,
+                per_primitive,
+            } => write!(
                 f,
                 "{count} indices do not form whole primitives of {per_primitive} indices"
             ),
-            Self::IndexOutOfRange { position, index, vertex_count } => write!(
+            Self::IndexOutOfRange {
+                position,
+                index,
+                vertex_count,
+            } => write!(
                 f,
                 "index {index} at position {position} is out of range: the vertex buffer has {vertex_count} vertices"
             ),
@@ -58,6 +65,9 @@ impl std::error::Error for DrawError {}
 
 impl From<DrawError> for shaders::RenderError {
     fn from(e: DrawError) -> Self {
-        shaders::RenderError::Backend { backend: "soft-raster", message: e.to_string() }
+        shaders::RenderError::Backend {
+            backend: "soft-raster",
+            message: e.to_string(),
+        }
     }
 }

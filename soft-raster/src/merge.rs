@@ -11,9 +11,8 @@ use crate::state::Blend;
 /// `k + 1`: the decoded midpoint between codes `k` and `k + 1`. Encoding is
 /// then a binary search that rounds to nearest exactly, with no `powf` per
 /// pixel.
-static THRESHOLDS: LazyLock<[f32; 255]> = LazyLock::new(|| {
-    core::array::from_fn(|k| srgb_decode((k as f32 + 0.5) / 255.0))
-});
+static THRESHOLDS: LazyLock<[f32; 255]> =
+    LazyLock::new(|| core::array::from_fn(|k| srgb_decode((k as f32 + 0.5) / 255.0)));
 
 /// Linear value → 8-bit sRGB code, rounded to nearest; clamps, NaN → 0.
 #[inline]
@@ -40,7 +39,12 @@ fn blend(mode: Blend, src: [f32; 4], dst: [f32; 4]) -> [f32; 4] {
         Blend::Replace => src,
         Blend::AlphaOver => {
             let k = 1.0 - a;
-            [r * a + dst[0] * k, g * a + dst[1] * k, b * a + dst[2] * k, a + dst[3] * k]
+            [
+                r * a + dst[0] * k,
+                g * a + dst[1] * k,
+                b * a + dst[2] * k,
+                a + dst[3] * k,
+            ]
         }
         Blend::Additive => [r * a + dst[0], g * a + dst[1], b * a + dst[2], a + dst[3]],
     }
@@ -50,16 +54,28 @@ fn blend(mode: Blend, src: [f32; 4], dst: [f32; 4]) -> [f32; 4] {
 /// source is clamped to [0, 1] before blending.
 #[inline(always)]
 pub(crate) fn merge_srgb8(mode: Blend, src: Color<LinearRgba>, dst: &mut [u8; 4]) {
-    let src = src.to_array().map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+    let src = src
+        .to_array()
+        .map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
     let out = match mode {
         Blend::Replace => src,
         _ => {
             let [r, g, b, a] = *dst;
-            let d = [srgb8_decode(r), srgb8_decode(g), srgb8_decode(b), a as f32 / 255.0];
+            let d = [
+                srgb8_decode(r),
+                srgb8_decode(g),
+                srgb8_decode(b),
+                a as f32 / 255.0,
+            ];
             blend(mode, src, d)
         }
     };
-    *dst = [encode_srgb8(out[0]), encode_srgb8(out[1]), encode_srgb8(out[2]), encode_unorm8(out[3])];
+    *dst = [
+        encode_srgb8(out[0]),
+        encode_srgb8(out[1]),
+        encode_srgb8(out[2]),
+        encode_unorm8(out[3]),
+    ];
 }
 
 /// Blends `src` over a linear float pixel (no clamping, as for a float
@@ -86,7 +102,10 @@ mod tests {
                 mismatches += 1;
                 // Only where v sits within float rounding of a midpoint.
                 let k = encode_srgb8(v).max(typed_math::srgb8_encode(v)) as usize - 1;
-                assert!((THRESHOLDS[k] - v).abs() <= 2.0 * f32::EPSILON * v, "at {v}");
+                assert!(
+                    (THRESHOLDS[k] - v).abs() <= 2.0 * f32::EPSILON * v,
+                    "at {v}"
+                );
             }
         }
         assert!(mismatches <= 2, "{mismatches} mismatches");
@@ -99,12 +118,24 @@ mod tests {
     fn blending_in_linear_light() {
         let mut px = [0u8, 0, 0, 255];
         // Half-transparent white over black: half the light, not code 128.
-        merge_srgb8(Blend::AlphaOver, Color::<LinearRgba>::new(1.0, 1.0, 1.0, 0.5), &mut px);
+        merge_srgb8(
+            Blend::AlphaOver,
+            Color::<LinearRgba>::new(1.0, 1.0, 1.0, 0.5),
+            &mut px,
+        );
         assert_eq!(px, [188, 188, 188, 255]);
         let mut f = [0.25f32, 0.0, 0.0, 1.0];
-        merge_linear(Blend::Additive, Color::<LinearRgba>::new(0.5, 0.5, 0.0, 0.5), &mut f);
+        merge_linear(
+            Blend::Additive,
+            Color::<LinearRgba>::new(0.5, 0.5, 0.0, 0.5),
+            &mut f,
+        );
         assert_eq!(f, [0.5, 0.25, 0.0, 1.5]);
-        merge_linear(Blend::Replace, Color::<LinearRgba>::new(0.1, 0.2, 0.3, 0.4), &mut f);
+        merge_linear(
+            Blend::Replace,
+            Color::<LinearRgba>::new(0.1, 0.2, 0.3, 0.4),
+            &mut f,
+        );
         assert_eq!(f, [0.1, 0.2, 0.3, 0.4]);
     }
 }

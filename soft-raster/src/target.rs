@@ -80,7 +80,14 @@ impl Target {
             ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(vec![[0; 4]; n]),
             ColorFormat::Rgba32Float => ColorTiles::Linear(vec![[0.0; 4]; n]),
         };
-        Ok(Self { width, height, tiles_x, tiles_y, color, depth: vec![1.0; n] })
+        Ok(Self {
+            width,
+            height,
+            tiles_x,
+            tiles_y,
+            color,
+            depth: vec![1.0; n],
+        })
     }
 
     /// Width in pixels.
@@ -154,7 +161,9 @@ impl Target {
                 let i = self.offset(x, y);
                 let [r, g, b, a] = match &self.color {
                     ColorTiles::Srgb8(px) => px[i],
-                    ColorTiles::Linear(px) => Color::<LinearRgba>::from_array(px[i]).to_srgb8().to_array(),
+                    ColorTiles::Linear(px) => {
+                        Color::<LinearRgba>::from_array(px[i]).to_srgb8().to_array()
+                    }
                 };
                 pixels.push(Color::<Srgba8>::new(r, g, b, a));
             }
@@ -177,7 +186,14 @@ impl Target {
                 .enumerate()
                 .map(|(t, (c, d))| {
                     let (x0, y0, x1, y1) = rect(t);
-                    TileMut { x0, y0, x1, y1, color: ColorTileMut::Srgb8(c), depth: d }
+                    TileMut {
+                        x0,
+                        y0,
+                        x1,
+                        y1,
+                        color: ColorTileMut::Srgb8(c),
+                        depth: d,
+                    }
                 })
                 .collect(),
             ColorTiles::Linear(px) => px
@@ -186,7 +202,14 @@ impl Target {
                 .enumerate()
                 .map(|(t, (c, d))| {
                     let (x0, y0, x1, y1) = rect(t);
-                    TileMut { x0, y0, x1, y1, color: ColorTileMut::Linear(c), depth: d }
+                    TileMut {
+                        x0,
+                        y0,
+                        x1,
+                        y1,
+                        color: ColorTileMut::Linear(c),
+                        depth: d,
+                    }
                 })
                 .collect(),
         }

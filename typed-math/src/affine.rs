@@ -23,7 +23,9 @@ pub trait Linear: Copy {
 }
 
 /// A space of positions whose differences live in the [`Linear`] space
-/// `Diff`. Every `Linear` type is affine over itself.
+/// `Diff`. Every `Linear` type of this crate is affine over itself
+/// (user types opt in with [`impl_affine_for_linear!`](crate::impl_affine_for_linear)),
+/// and tuples of affine values are affine.
 #[diagnostic::on_unimplemented(
     message = "`{Self}` cannot be interpolated",
     label = "not an affine or linear type",
@@ -39,17 +41,109 @@ pub trait Affine: Copy {
     fn offset(self, d: Self::Diff) -> Self;
 }
 
-impl<T: Linear> Affine for T {
-    type Diff = T;
+/// Makes a [`Linear`] type [`Affine`] over itself (a vector space is an
+/// affine space whose differences are its own elements), so that `lerp` and
+/// `barycentric` accept it.
+///
+/// ```
+/// use typed_math::{impl_affine_for_linear, lerp, Linear};
+/// #[derive(Clone, Copy, Debug, PartialEq)]
+/// struct Weight(f32);
+/// impl Linear for Weight {
+///     const ZERO: Self = Weight(0.0);
+///     fn add(self, o: Self) -> Self { Weight(self.0 + o.0) }
+///     fn scale(self, s: f32) -> Self { Weight(self.0 * s) }
+/// }
+/// impl_affine_for_linear!(Weight);
+/// assert_eq!(lerp(Weight(0.0), Weight(2.0), 0.25), Weight(0.5));
+/// ```
+#[macro_export]
+macro_rules! impl_affine_for_linear {
+    ($ty:ty) => {
+        $crate::impl_affine_for_linear!($ty, []);
+    };
+    ($ty:ty, [$($gen:tt)*]) => {
+        impl<$($gen)*> $crate::Affine for $ty {
+            type Diff = Self;
+            #[inline(always)]
+            fn diff(self, other: Self) -> Self {
+                $crate::Linear::sub(self, other)
+            }
+            #[inline(always)]
+            fn offset(self, d: Self) -> Self {
+                $crate::Linear::add(self, d)
+            }
+        }
+    };
+}
+
+/// Scalars are a vector space.
+impl Linear for f32 {
+    const ZERO: Self = 0.0;
     #[inline(always)]
-    fn diff(self, other: Self) -> T {
-        Linear::sub(self, other)
+    fn add(self, other: Self) -> Self {
+        self + other
     }
     #[inline(always)]
-    fn offset(self, d: T) -> T {
-        Linear::add(self, d)
+    fn scale(self, s: f32) -> Self {
+        self * s
     }
 }
+impl_affine_for_linear!(f32);
+
+macro_rules! glam_linear {
+    ($($ty:ty),*) => {$(
+        /// Plain glam vectors, for gradual adoption (frame-less).
+        impl Linear for $ty {
+            const ZERO: Self = <$ty>::ZERO;
+            #[inline(always)]
+            fn add(self, other: Self) -> Self {
+                self + other
+            }
+            #[inline(always)]
+            fn scale(self, s: f32) -> Self {
+                self * s
+            }
+        }
+        impl_affine_for_linear!($ty);
+    )*};
+}
+glam_linear!(glam::Vec2, glam::Vec3, glam::Vec4);
+
+/// Tuples of affine values are affine component-wise, so varyings can be
+/// plain tuples such as `(Point3<World>, Normal3<World>, Point2<Uv>)`.
+macro_rules! tuple_affine {
+    ($($name:ident $idx:tt),+) => {
+        impl<$($name: Linear),+> Linear for ($($name,)+) {
+            const ZERO: Self = ($($name::ZERO,)+);
+            #[inline(always)]
+            fn add(self, other: Self) -> Self {
+                ($(self.$idx.add(other.$idx),)+)
+            }
+            #[inline(always)]
+            fn scale(self, s: f32) -> Self {
+                ($(self.$idx.scale(s),)+)
+            }
+        }
+        impl<$($name: Affine),+> Affine for ($($name,)+) {
+            type Diff = ($($name::Diff,)+);
+            #[inline(always)]
+            fn diff(self, other: Self) -> Self::Diff {
+                ($(self.$idx.diff(other.$idx),)+)
+            }
+            #[inline(always)]
+            fn offset(self, d: Self::Diff) -> Self {
+                ($(self.$idx.offset(d.$idx),)+)
+            }
+        }
+    };
+}
+tuple_affine!(A 0);
+tuple_affine!(A 0, B 1);
+tuple_affine!(A 0, B 1, C 2);
+tuple_affine!(A 0, B 1, C 2, D 3);
+tuple_affine!(A 0, B 1, C 2, D 3, E 4);
+tuple_affine!(A 0, B 1, C 2, D 3, E 4, G 5);
 
 /// Linear interpolation: `a` at `t = 0`, `b` at `t = 1`.
 ///

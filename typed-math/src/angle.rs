@@ -255,3 +255,4 @@ impl crate::Linear for Angle {
         self * s
     }
 }
+crate::impl_affine_for_linear!(Angle);

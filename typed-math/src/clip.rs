@@ -115,3 +115,4 @@ impl ClipPoint {
         p.is_finite().then(|| Point3::from_glam(p))
     }
 }
+crate::impl_affine_for_linear!(ClipPoint);

@@ -165,6 +165,7 @@ impl<F> Rotation<F> {
     }
 }
 
+crate::impl_affine_for_linear!(Rotation<F>, [F]);
 impl<F> Linear for Rotation<F> {
     const ZERO: Self = Self::IDENTITY;
     /// Composition: `self` then `other` (not commutative).

@@ -189,6 +189,7 @@ macro_rules! impl_linear_ops {
                 iter.fold(Self::from_glam(<$glam>::ZERO), |a, b| a + b)
             }
         }
+        $crate::impl_affine_for_linear!($ty<F>, [F]);
         impl<F> $crate::Linear for $ty<F> {
             const ZERO: Self = Self::from_glam(<$glam>::ZERO);
             #[inline(always)]

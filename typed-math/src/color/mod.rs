@@ -218,6 +218,7 @@ impl<S: LinearColorSpace> core::iter::Sum for Color<S> {
         iter.fold(Self::from_storage(S::ZERO), |a, b| a + b)
     }
 }
+crate::impl_affine_for_linear!(Color<S>, [S: LinearColorSpace]);
 impl<S: LinearColorSpace> Linear for Color<S> {
     const ZERO: Self = Self::from_storage(S::ZERO);
     #[inline(always)]

@@ -1,0 +1,373 @@
+//! The draw call: vertex shading → primitive assembly → clipping →
+//! setup and binning → parallel tile rasterization. Each stage lives in the
+//! file named after it; this one wires them together and owns the buffers
+//! reused from frame to frame.
+
+use rayon::prelude::*;
+use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
+
+use crate::clip::{ClipVertex, clip_polygon, outcode};
+use crate::error::DrawError;
+use crate::raster::{Fragment, TileCounts, rasterize_in_tile};
+use crate::setup::{Rejected, TriSetup, guard_band, setup};
+use crate::state::{Interpolation, PipelineState};
+use crate::stats::Stats;
+use crate::target::{TILE, Target};
+
+/// Triangles per setup task; the number of tasks is independent of the
+/// triangle count only up to [`MAX_CHUNKS`].
+const MIN_CHUNK: usize = 1024;
+/// Upper bound on setup tasks, so that per-draw bookkeeping is bounded.
+const MAX_CHUNKS: usize = 64;
+
+/// Per-setup-task storage, reused across draws.
+struct Chunk<V> {
+    tris: Vec<TriSetup>,
+    /// Vertices created by clipping, referenced past the shaded vertices.
+    extra: Vec<ClipVertex<V>>,
+    /// For each tile, indices into `tris`, in submission order.
+    bins: Vec<Vec<u32>>,
+    poly: Vec<ClipVertex<V>>,
+    scratch: Vec<ClipVertex<V>>,
+    stats: Stats,
+}
+
+impl<V> Chunk<V> {
+    fn new() -> Self {
+        Self {
+            tris: Vec::new(),
+            extra: Vec::new(),
+            bins: Vec::new(),
+            poly: Vec::new(),
+            scratch: Vec::new(),
+            stats: Stats::default(),
+        }
+    }
+}
+
+/// A reusable rasterizer for varyings of type `V`: it keeps its buffers
+/// between draws, so steady-state drawing allocates a constant number of
+/// times per call whatever the triangle count.
+///
+/// ```
+/// use soft_raster::{ColorFormat, PipelineState, Rasterizer, Target};
+/// use typed_math::{linear_rgba, ClipPoint, Color, LinearRgb};
+///
+/// // The hello triangle: positions already in clip space, colours as varyings.
+/// let vertices = [
+///     (ClipPoint::new(-0.8, -0.8, 0.5, 1.0), linear_rgba(1.0, 0.0, 0.0, 1.0)),
+///     (ClipPoint::new(0.8, -0.8, 0.5, 1.0), linear_rgba(0.0, 1.0, 0.0, 1.0)),
+///     (ClipPoint::new(0.0, 0.8, 0.5, 1.0), linear_rgba(0.0, 0.0, 1.0, 1.0)),
+/// ];
+/// let mut target = Target::new(64, 64, ColorFormat::Rgba8Srgb).unwrap();
+/// let mut raster = Rasterizer::new();
+/// let stats = raster
+///     .draw(&mut target, &PipelineState::default(), &vertices, &[0, 1, 2], |v| *v, |f| Some(f.varyings))
+///     .unwrap();
+/// assert_eq!(stats.triangles_rasterized, 1);
+/// assert!(target.color_at(32, 32).unwrap().a() > 0.99);
+/// ```
+pub struct Rasterizer<V> {
+    pool: Option<rayon::ThreadPool>,
+    shaded: Vec<ClipVertex<V>>,
+    chunks: Vec<Chunk<V>>,
+}
+
+impl<V: Affine + Send + Sync> Default for Rasterizer<V> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<V: Affine + Send + Sync> Rasterizer<V> {
+    /// A rasterizer on rayon's global thread pool (all cores).
+    pub fn new() -> Self {
+        Self {
+            pool: None,
+            shaded: Vec::new(),
+            chunks: Vec::new(),
+        }
+    }
+
+    /// A rasterizer with its own pool of `threads` threads. The output is
+    /// bit-identical whatever the thread count.
+    pub fn with_threads(threads: usize) -> Result<Self, DrawError> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.max(1))
+            .build()
+            .map_err(|e| DrawError::ThreadPool(e.to_string()))?;
+        Ok(Self {
+            pool: Some(pool),
+            shaded: Vec::new(),
+            chunks: Vec::new(),
+        })
+    }
+
+    fn threads(&self) -> usize {
+        self.pool
+            .as_ref()
+            .map_or_else(rayon::current_num_threads, |p| p.current_num_threads())
+    }
+
+    /// Draws indexed triangles (three indices each) into `target`.
+    ///
+    /// `vertex_shader` maps each vertex to a clip-space position and
+    /// varyings; `fragment_shader` maps interpolated varyings to a linear
+    /// colour, or `None` to discard. Index errors are `Err`; non-finite,
+    /// degenerate, back-facing and off-screen triangles are culled and
+    /// counted in the returned [`Stats`].
+    pub fn draw<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&I) -> (ClipPoint, V) + Sync + Send,
+        FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
+    {
+        check_indices(indices, vertices.len(), 3)?;
+        match self.pool.take() {
+            Some(pool) => {
+                let result = pool.install(|| {
+                    self.draw_inner(
+                        target,
+                        state,
+                        vertices,
+                        indices,
+                        &vertex_shader,
+                        &fragment_shader,
+                    )
+                });
+                self.pool = Some(pool);
+                Ok(result)
+            }
+            None => Ok(self.draw_inner(
+                target,
+                state,
+                vertices,
+                indices,
+                &vertex_shader,
+                &fragment_shader,
+            )),
+        }
+    }
+
+    fn draw_inner<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vs: &VS,
+        fs: &FS,
+    ) -> Stats
+    where
+        I: Sync,
+        VS: Fn(&I) -> (ClipPoint, V) + Sync + Send,
+        FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
+    {
+        // Vertex stage, in parallel, into the reused buffer.
+        vertices
+            .par_iter()
+            .map(vs)
+            .collect_into_vec(&mut self.shaded);
+
+        // Primitive assembly, clipping and setup, in parallel chunks.
+        let triangles = indices.len() / 3;
+        let n_chunks = triangles
+            .div_ceil(MIN_CHUNK)
+            .clamp(1, MAX_CHUNKS.min(4 * self.threads()));
+        let per_chunk = triangles.div_ceil(n_chunks).max(1);
+        while self.chunks.len() < n_chunks {
+            self.chunks.push(Chunk::new());
+        }
+        let tiles = target.tile_count();
+        let ctx = SetupContext {
+            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
+            size: (target.width(), target.height()),
+            tiles_x: target.tiles_x(),
+            guard: guard_band(target.width(), target.height()),
+            state: *state,
+        };
+        let shaded = &self.shaded;
+        self.chunks[..n_chunks]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(c, chunk)| {
+                let start = (c * per_chunk).min(triangles);
+                let end = ((c + 1) * per_chunk).min(triangles);
+                chunk.setup_range(&indices[3 * start..3 * end], shaded, tiles, &ctx);
+            });
+
+        // Rasterization: tiles in parallel, each drawing its triangles in
+        // submission order (chunks are contiguous, in order).
+        let chunks = &self.chunks[..n_chunks];
+        let counts = target
+            .tiles_mut()
+            .into_par_iter()
+            .enumerate()
+            .map(|(t, mut tile)| {
+                let mut counts = TileCounts::default();
+                for chunk in chunks {
+                    for &tri in &chunk.bins[t] {
+                        let setup = &chunk.tris[tri as usize];
+                        let v = setup.verts.map(|r| {
+                            let r = r as usize;
+                            if r < shaded.len() {
+                                &shaded[r].1
+                            } else {
+                                &chunk.extra[r - shaded.len()].1
+                            }
+                        });
+                        rasterize_in_tile(setup, v, &mut tile, state, fs, &mut counts);
+                    }
+                }
+                counts
+            })
+            .reduce(TileCounts::default, |a, b| TileCounts {
+                shaded: a.shaded + b.shaded,
+                discarded: a.discarded + b.discarded,
+                written: a.written + b.written,
+            });
+
+        let mut stats = Stats {
+            vertices_shaded: vertices.len() as u64,
+            ..Stats::default()
+        };
+        for chunk in chunks {
+            stats.accumulate(&chunk.stats);
+        }
+        stats.fragments_shaded = counts.shaded;
+        stats.fragments_discarded = counts.discarded;
+        stats.fragments_written = counts.written;
+        stats
+    }
+}
+
+struct SetupContext {
+    viewport: Mat4<typed_math::Ndc, typed_math::Screen>,
+    size: (u32, u32),
+    tiles_x: u32,
+    guard: f32,
+    state: PipelineState,
+}
+
+impl<V: Affine> Chunk<V> {
+    fn setup_range(
+        &mut self,
+        indices: &[u32],
+        shaded: &[ClipVertex<V>],
+        tiles: usize,
+        ctx: &SetupContext,
+    ) {
+        self.tris.clear();
+        self.extra.clear();
+        self.stats = Stats::default();
+        if self.bins.len() != tiles {
+            self.bins.resize_with(tiles, Vec::new);
+        }
+        for bin in &mut self.bins {
+            bin.clear();
+        }
+        let base = shaded.len() as u32;
+        for tri in indices.chunks_exact(3) {
+            self.stats.triangles_submitted += 1;
+            let refs = [tri[0], tri[1], tri[2]];
+            let verts = refs.map(|i| shaded[i as usize]);
+            if verts.iter().any(|(p, _)| !p.is_finite()) {
+                self.stats.culled_non_finite += 1;
+                continue;
+            }
+            // Trivial reject against the view volume, trivial accept
+            // against the guard band.
+            let view_codes = verts.map(|(p, _)| outcode(p, 1.0));
+            if view_codes[0] & view_codes[1] & view_codes[2] != 0 {
+                self.stats.culled_outside += 1;
+                continue;
+            }
+            let guard_codes = verts.map(|(p, _)| outcode(p, ctx.guard));
+            if guard_codes[0] | guard_codes[1] | guard_codes[2] == 0 {
+                self.emit([verts[0].0, verts[1].0, verts[2].0], refs, ctx);
+                continue;
+            }
+            // Needs clipping: a convex polygon, fanned into triangles whose
+            // new vertices go to `extra`.
+            self.stats.triangles_clipped += 1;
+            let mut verts = verts;
+            if ctx.state.interpolation == Interpolation::Flat {
+                let provoking = verts[0].1;
+                for v in &mut verts {
+                    v.1 = provoking;
+                }
+            }
+            clip_polygon(verts, ctx.guard, &mut self.poly, &mut self.scratch);
+            if self.poly.len() < 3 {
+                self.stats.culled_outside += 1;
+                continue;
+            }
+            let first = base + self.extra.len() as u32;
+            self.extra.extend_from_slice(&self.poly);
+            let poly = core::mem::take(&mut self.poly);
+            for k in 1..poly.len() - 1 {
+                let p = [poly[0].0, poly[k].0, poly[k + 1].0];
+                self.emit(p, [first, first + k as u32, first + k as u32 + 1], ctx);
+            }
+            self.poly = poly;
+        }
+    }
+
+    fn emit(&mut self, p: [ClipPoint; 3], refs: [u32; 3], ctx: &SetupContext) {
+        match setup(
+            p,
+            refs,
+            &ctx.viewport,
+            ctx.size,
+            ctx.state.cull,
+            ctx.state.front_face,
+        ) {
+            Ok(t) => {
+                let index = self.tris.len() as u32;
+                let (tx0, tx1) = (t.min_x / TILE, t.max_x / TILE);
+                let (ty0, ty1) = (t.min_y / TILE, t.max_y / TILE);
+                for ty in ty0..=ty1 {
+                    for tx in tx0..=tx1 {
+                        self.bins[(ty * ctx.tiles_x + tx) as usize].push(index);
+                    }
+                }
+                self.tris.push(t);
+                self.stats.triangles_rasterized += 1;
+            }
+            Err(Rejected::Facing) => self.stats.culled_facing += 1,
+            Err(Rejected::Degenerate) => self.stats.culled_degenerate += 1,
+            Err(Rejected::Outside) => self.stats.culled_outside += 1,
+        }
+    }
+}
+
+/// Checks that `indices` forms whole primitives of `per_primitive` indices
+/// and that every index is in range.
+pub(crate) fn check_indices(
+    indices: &[u32],
+    vertex_count: usize,
+    per_primitive: usize,
+) -> Result<(), DrawError> {
+    if !indices.len().is_multiple_of(per_primitive) {
+        return Err(DrawError::IndexCount {
+            count: indices.len(),
+            per_primitive,
+        });
+    }
+    match indices.iter().position(|&i| i as usize >= vertex_count) {
+        Some(position) => Err(DrawError::IndexOutOfRange {
+            position,
+            index: indices[position],
+            vertex_count,
+        }),
+        None => Ok(()),
+    }
+}
