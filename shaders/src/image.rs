@@ -58,7 +58,10 @@ impl Image {
     pub fn from_rgba8(width: u32, height: u32, bytes: &[u8]) -> Result<Self, ImageError> {
         let n = check_size(width, height)?;
         if bytes.len() != 4 * n {
-            return Err(ImageError::BufferLength { expected: n, actual: bytes.len() / 4 });
+            // Whole pixels rounded away from `n`: a length that is not a
+            // multiple of 4 must not report the expected count.
+            let actual = if bytes.len() < 4 * n { bytes.len() / 4 } else { bytes.len().div_ceil(4) };
+            return Err(ImageError::BufferLength { expected: n, actual });
         }
         let pixels = bytes.chunks_exact(4).map(|c| Color::<Srgba8>::new(c[0], c[1], c[2], c[3])).collect();
         Ok(Self { width, height, pixels })
@@ -118,6 +121,9 @@ impl Image {
         let mut decoder = png::Decoder::new(Cursor::new(bytes));
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
         let mut reader = decoder.read_info().map_err(png_err)?;
+        // Refuse over-large sizes from the header, before allocating.
+        let (width, height) = reader.info().size();
+        check_size(width, height)?;
         let size = reader.output_buffer_size().ok_or_else(|| ImageError::Png {
             path: None,
             message: "image too large to decode".into(),
