@@ -93,21 +93,20 @@ impl Texture {
     }
 
     /// Samples at `uv`, returning linear colour (as a GPU does for an
-    /// `*Srgb` texture: decode, then filter). Non-finite coordinates sample
-    /// texel (0, 0) after addressing; never panics.
+    /// `*Srgb` texture: decode, then filter). Never panics: a NaN
+    /// coordinate samples texel 0 along its axis, an infinite or huge one
+    /// the edge texel under [`AddressMode::ClampToEdge`].
     pub fn sample(&self, uv: Point2<Uv>) -> Color<LinearRgba> {
         let (w, h) = (self.image.width() as i64, self.image.height() as i64);
         let x = uv.x() * w as f32;
         let y = uv.y() * h as f32;
         let c = match self.filter {
-            FilterMode::Nearest => self.texel(x.floor() as i64, y.floor() as i64),
+            FilterMode::Nearest => self.texel(split(snap(x)).0, split(snap(y)).0),
             FilterMode::Bilinear => {
-                let (x, y) = (x - 0.5, y - 0.5);
-                let (x0, y0) = (x.floor(), y.floor());
-                let (fx, fy) = (x - x0, y - y0);
-                let (i, j) = (x0 as i64, y0 as i64);
-                let top = self.texel(i, j).lerp(self.texel(i + 1, j), fx);
-                let bottom = self.texel(i, j + 1).lerp(self.texel(i + 1, j + 1), fx);
+                let ((i, fx), (j, fy)) = (split(x - 0.5), split(y - 0.5));
+                let (i1, j1) = (i.saturating_add(1), j.saturating_add(1));
+                let top = self.texel(i, j).lerp(self.texel(i1, j), fx);
+                let bottom = self.texel(i, j1).lerp(self.texel(i1, j1), fx);
                 top.lerp(bottom, fy)
             }
         };
@@ -122,4 +121,22 @@ impl Texture {
         };
         self.linear[(j * w + i) as usize]
     }
+}
+
+/// A texel coordinate within one f32 rounding (relative) of an integer,
+/// snapped to it: `uv = i / size` rounded to f32 then picks texel `i` for
+/// every size up to [`MAX_IMAGE_SIDE`](crate::image::MAX_IMAGE_SIDE)
+/// (unsnapped, e.g. `(13.0 / 22.0) · 22.0` is 12.999999 and would pick 12).
+fn snap(x: f32) -> f32 {
+    let r = x.round();
+    if (x - r).abs() <= r.abs() * f32::EPSILON { r } else { x }
+}
+
+/// `floor(x)` as a texel index and the fraction above it. The cast
+/// saturates, so infinite and huge coordinates give `i64::MIN`/`MAX`
+/// (fraction 0) and NaN gives texel 0.
+fn split(x: f32) -> (i64, f32) {
+    let f = x.floor();
+    let frac = if f.is_finite() { x - f } else { 0.0 };
+    (f as i64, frac)
 }
