@@ -17,6 +17,7 @@
 pub mod backend;
 mod clip;
 mod error;
+mod line;
 mod merge;
 pub mod pipeline;
 mod raster;

@@ -157,6 +157,33 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         }
     }
 
+    /// Draws indexed line segments (two indices each) into `target`, with
+    /// the rule documented in the `line` module: each pixel centre along
+    /// the major axis from the start (included) to the end (excluded) gets
+    /// one fragment. Lines are not culled; they run on the calling thread.
+    pub fn draw_lines<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&I) -> (ClipPoint, V) + Sync + Send,
+        FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
+    {
+        check_indices(indices, vertices.len(), 2)?;
+        self.shaded.clear();
+        self.shaded.extend(vertices.iter().map(&vertex_shader));
+        let mut stats =
+            crate::line::draw_lines(target, state, &self.shaded, indices, &fragment_shader);
+        stats.vertices_shaded = vertices.len() as u64;
+        Ok(stats)
+    }
+
     fn draw_inner<I, VS, FS>(
         &mut self,
         target: &mut Target,

@@ -122,7 +122,7 @@ impl Target {
         self.depth.fill(depth);
     }
 
-    fn offset(&self, x: u32, y: u32) -> usize {
+    pub(crate) fn offset(&self, x: u32, y: u32) -> usize {
         let tile = (y / TILE) * self.tiles_x + x / TILE;
         tile as usize * TILE_PIXELS + in_tile(x, y)
     }
