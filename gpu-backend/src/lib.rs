@@ -1,1 +1,24 @@
-pub fn x() {}
+//! # gpu-backend
+//!
+//! The [`shaders::Backend`] contract on wgpu 30: headless offscreen
+//! rendering into `Rgba8UnormSrgb` + `Depth32Float` targets with readback
+//! into [`shaders::Image`], one cached pipeline per shading model and blend
+//! mode, meshes and textures uploaded once and reused across frames, and
+//! uniforms straight from the typed `Pod` structs of `shaders`. Runs on any
+//! Vulkan adapter, including Mesa's lavapipe on machines without a GPU.
+//!
+//! Errors never panic: no adapter, validation, out-of-memory, device loss
+//! and timeouts are all [`GpuError`]s.
+#![warn(missing_docs)]
+
+mod backend;
+pub mod context;
+mod error;
+mod offscreen;
+mod pipelines;
+mod resources;
+
+pub use backend::GpuBackend;
+pub use context::GpuContext;
+pub use error::GpuError;
+pub use pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
