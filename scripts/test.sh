@@ -1,11 +1,40 @@
 #!/usr/bin/env bash
 # The project's whole test suite: the command the README names and CI runs.
-# Installs what is missing on a fresh machine, then runs formatting, lints,
-# every test in the workspace, and the no_std build of typed-math.
+# Installs what is missing on a fresh machine (Mesa's Vulkan driver for the
+# GPU tests, Xvfb for the viewer test), then runs formatting, lints, every
+# test in the workspace with every feature (CPU and GPU backends), and the
+# no_std build of typed-math.
+#
+# GPU tests never skip silently: without a Vulkan adapter they fail with
+# instructions. Set TYPED3D_SKIP_GPU_TESTS=1 to skip them explicitly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
+
+step "system packages (mesa-vulkan-drivers, xvfb)"
+missing=()
+for pkg in mesa-vulkan-drivers xvfb xauth; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    if [ "${TYPED3D_SKIP_GPU_TESTS:-0}" = 1 ]; then
+        echo "missing ${missing[*]}, not installing: TYPED3D_SKIP_GPU_TESTS=1"
+    elif command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+        apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    elif command -v sudo >/dev/null 2>&1; then
+        sudo apt-get update -qq
+        sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    else
+        echo "cannot install ${missing[*]}: install them, or set TYPED3D_SKIP_GPU_TESTS=1" >&2
+        exit 1
+    fi
+else
+    echo "all present"
+fi
+# Mesa's device-select layer complains without a runtime dir; it is noise.
+export NODEVICE_SELECT=1
 
 step "toolchain"
 cargo --version
@@ -16,10 +45,10 @@ fi
 step "cargo fmt --check"
 cargo fmt --all --check
 
-step "cargo clippy (all targets, warnings are errors)"
+step "cargo clippy (all targets, all features, warnings are errors)"
 cargo clippy --workspace --all-targets --all-features -- -D warnings
 
-step "cargo test --workspace"
+step "cargo test --workspace --all-features"
 cargo test --workspace --all-features
 
 step "typed-math without std (libm float functions)"
