@@ -399,7 +399,7 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
     scene.add(place(
         &bunny,
         bunny_at,
-        Material::new(Shading::BlinnPhong, linear_rgba(0.85, 0.8, 0.75, 1.0)),
+        Material::new(Shading::BlinnPhong, linear_rgba(0.55, 0.5, 0.45, 1.0)),
     ));
     scene.add(place(
         &sphere,

@@ -74,7 +74,10 @@ impl From<GpuError> for RenderError {
         match e {
             GpuError::Scene(e) => RenderError::Scene(e),
             GpuError::Image(e) => RenderError::Image(e),
-            other => RenderError::Backend { backend: "wgpu", message: other.to_string() },
+            other => RenderError::Backend {
+                backend: "wgpu",
+                message: other.to_string(),
+            },
         }
     }
 }
