@@ -191,6 +191,11 @@ pub enum SceneError {
         /// Instance number.
         instance: usize,
     },
+    /// A material with a NaN, infinite or negative colour or shininess.
+    InvalidMaterial {
+        /// Instance number.
+        instance: usize,
+    },
     /// A textured material without a texture.
     MissingTexture {
         /// Instance number.
@@ -223,6 +228,10 @@ impl fmt::Display for SceneError {
                     "instance {instance} has a singular or non-finite model transform"
                 )
             }
+            Self::InvalidMaterial { instance } => write!(
+                f,
+                "instance {instance} has a material with a NaN, infinite or negative colour or shininess"
+            ),
             Self::MissingTexture { instance } => {
                 write!(
                     f,

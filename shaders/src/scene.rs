@@ -311,6 +311,13 @@ impl Material {
             ..Self::new(Shading::Textured, Color::<LinearRgba>::WHITE)
         }
     }
+    /// Finite, non-negative colours and shininess.
+    fn is_valid(&self) -> bool {
+        let ok = |v: f32| v.is_finite() && v >= 0.0;
+        self.base_color.to_array().into_iter().all(ok)
+            && self.specular.to_array().into_iter().all(ok)
+            && ok(self.shininess)
+    }
     /// The same material with another blend mode.
     pub fn with_blend(mut self, blend: Blend) -> Self {
         self.blend = blend;
@@ -401,6 +408,9 @@ impl Scene {
         for (i, inst) in self.instances.iter().enumerate() {
             if inst.transform.normal_matrix().is_none() || !inst.transform.is_finite() {
                 return Err(SceneError::InvalidTransform { instance: i });
+            }
+            if !inst.material.is_valid() {
+                return Err(SceneError::InvalidMaterial { instance: i });
             }
             if inst.material.shading == Shading::Textured && inst.material.texture.is_none() {
                 return Err(SceneError::MissingTexture { instance: i });

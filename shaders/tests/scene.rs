@@ -911,3 +911,46 @@ fn mesh_id_changes_on_clone_and_with_attributes() {
         }
     }
 }
+
+#[test]
+fn invalid_materials_are_rejected() {
+    use shaders::{Camera, Instance, Material, Mesh, Scene, SceneError, Shading};
+    use std::sync::Arc;
+    use typed_math::{Mat4, Point3, degs, linear_rgb, linear_rgba};
+    let mesh = Arc::new(
+        Mesh::new(
+            vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+            ],
+            vec![[0, 1, 2]],
+        )
+        .unwrap(),
+    );
+    let camera =
+        Camera::look_at(Point3::new(0.0, 0.0, 3.0), Point3::ORIGIN, degs(45.0), 8, 8).unwrap();
+    let broken = [
+        Material::new(Shading::Lambert, linear_rgba(f32::NAN, 0.0, 0.0, 1.0)),
+        Material::new(Shading::Lambert, linear_rgba(-0.5, 0.0, 0.0, 1.0)),
+        Material {
+            specular: linear_rgb(f32::INFINITY, 0.0, 0.0),
+            ..Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0))
+        },
+        Material {
+            shininess: -1.0,
+            ..Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0))
+        },
+    ];
+    for material in broken {
+        let mut scene = Scene::new(camera);
+        scene.add(Instance {
+            mesh: mesh.clone(),
+            transform: Mat4::IDENTITY,
+            material,
+        });
+        let err = scene.validate().unwrap_err();
+        assert_eq!(err, SceneError::InvalidMaterial { instance: 0 });
+        assert!(err.to_string().contains("instance 0"), "{err}");
+    }
+}
