@@ -292,7 +292,8 @@ impl<V: Affine> Chunk<V> {
             }
             let guard_codes = verts.map(|(p, _)| outcode(p, ctx.guard));
             if guard_codes[0] | guard_codes[1] | guard_codes[2] == 0 {
-                self.emit([verts[0].0, verts[1].0, verts[2].0], refs, ctx);
+                let result = self.emit([verts[0].0, verts[1].0, verts[2].0], refs, ctx);
+                self.count(result);
                 continue;
             }
             // Needs clipping: a convex polygon, fanned into triangles whose
@@ -313,39 +314,62 @@ impl<V: Affine> Chunk<V> {
             let first = base + self.extra.len() as u32;
             self.extra.extend_from_slice(&self.poly);
             let poly = core::mem::take(&mut self.poly);
+            // The submitted triangle counts once: rasterized if any piece
+            // is, else culled for the most telling reason among its pieces.
+            let mut result = Err(Rejected::Degenerate);
             for k in 1..poly.len() - 1 {
                 let p = [poly[0].0, poly[k].0, poly[k + 1].0];
-                self.emit(p, [first, first + k as u32, first + k as u32 + 1], ctx);
+                let piece = self.emit(p, [first, first + k as u32, first + k as u32 + 1], ctx);
+                result = match (result, piece) {
+                    (Ok(()), _) | (_, Ok(())) => Ok(()),
+                    (Err(Rejected::Facing), _) | (_, Err(Rejected::Facing)) => {
+                        Err(Rejected::Facing)
+                    }
+                    (Err(Rejected::Outside), _) | (_, Err(Rejected::Outside)) => {
+                        Err(Rejected::Outside)
+                    }
+                    _ => Err(Rejected::Degenerate),
+                };
             }
+            self.count(result);
             self.poly = poly;
         }
     }
 
-    fn emit(&mut self, p: [ClipPoint; 3], refs: [u32; 3], ctx: &SetupContext) {
-        match setup(
+    fn count(&mut self, result: Result<(), Rejected>) {
+        match result {
+            Ok(()) => self.stats.triangles_rasterized += 1,
+            Err(Rejected::Facing) => self.stats.culled_facing += 1,
+            Err(Rejected::Degenerate) => self.stats.culled_degenerate += 1,
+            Err(Rejected::Outside) => self.stats.culled_outside += 1,
+        }
+    }
+
+    /// Sets up and bins one (possibly clipped) triangle.
+    fn emit(
+        &mut self,
+        p: [ClipPoint; 3],
+        refs: [u32; 3],
+        ctx: &SetupContext,
+    ) -> Result<(), Rejected> {
+        let t = setup(
             p,
             refs,
             &ctx.viewport,
             ctx.size,
             ctx.state.cull,
             ctx.state.front_face,
-        ) {
-            Ok(t) => {
-                let index = self.tris.len() as u32;
-                let (tx0, tx1) = (t.min_x / TILE, t.max_x / TILE);
-                let (ty0, ty1) = (t.min_y / TILE, t.max_y / TILE);
-                for ty in ty0..=ty1 {
-                    for tx in tx0..=tx1 {
-                        self.bins[(ty * ctx.tiles_x + tx) as usize].push(index);
-                    }
-                }
-                self.tris.push(t);
-                self.stats.triangles_rasterized += 1;
+        )?;
+        let index = self.tris.len() as u32;
+        let (tx0, tx1) = (t.min_x / TILE, t.max_x / TILE);
+        let (ty0, ty1) = (t.min_y / TILE, t.max_y / TILE);
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                self.bins[(ty * ctx.tiles_x + tx) as usize].push(index);
             }
-            Err(Rejected::Facing) => self.stats.culled_facing += 1,
-            Err(Rejected::Degenerate) => self.stats.culled_degenerate += 1,
-            Err(Rejected::Outside) => self.stats.culled_outside += 1,
         }
+        self.tris.push(t);
+        Ok(())
     }
 }
 

@@ -12,11 +12,14 @@ pub struct Stats {
     /// Triangles that crossed a clip plane or the guard band and were
     /// clipped.
     pub triangles_clipped: u64,
-    /// Triangles handed to the rasterizer (after clipping).
+    /// Submitted triangles handed to the rasterizer, each counted once even
+    /// when clipping split it into several pieces.
     pub triangles_rasterized: u64,
     /// Culled by facing (back or front, per the cull mode).
     pub culled_facing: u64,
-    /// Culled for zero area after snapping to the sub-pixel grid.
+    /// Culled for zero area after snapping to the sub-pixel grid. (A
+    /// clipped triangle none of whose pieces is rasterized counts as
+    /// facing, else outside, else degenerate, per its pieces.)
     pub culled_degenerate: u64,
     /// Culled for lying outside the view volume or covering no pixel centre.
     pub culled_outside: u64,
