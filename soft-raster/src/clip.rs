@@ -11,11 +11,32 @@ pub(crate) type ClipVertex<V> = (ClipPoint, V);
 const MIN_W: f32 = 1e-7;
 
 /// The planes as `d(p) ≥ 0`; `guard` is the guard band in NDC units.
+/// In f64, so that `guard · w` and the differences of huge coordinates
+/// (up to f32::MAX) neither overflow nor turn into NaN.
 #[inline(always)]
-fn distances(p: ClipPoint, guard: f32) -> [f32; 7] {
+fn distances(p: ClipPoint, guard: f32) -> [f64; 7] {
+    let (x, y, z, w) = (p.x() as f64, p.y() as f64, p.z() as f64, p.w() as f64);
+    let g = guard as f64 * w;
+    [z, w - z, w - MIN_W as f64, x + g, g - x, y + g, g - y]
+}
+
+/// Puts a new vertex exactly on the plane it was computed for: a lerp
+/// between coordinates of 1e30 cancels to noise of ±1e23, far from the
+/// guard band it should land on.
+#[inline(always)]
+fn onto_plane(p: ClipPoint, plane: usize, guard: f32) -> ClipPoint {
     let (x, y, z, w) = (p.x(), p.y(), p.z(), p.w());
     let g = guard * w;
-    [z, w - z, w - MIN_W, x + g, g - x, y + g, g - y]
+    match plane {
+        0 => ClipPoint::new(x, y, 0.0, w),
+        1 => ClipPoint::new(x, y, w, w),
+        2 => ClipPoint::new(x, y, z, MIN_W),
+        3 if g.is_finite() => ClipPoint::new(-g, y, z, w),
+        4 if g.is_finite() => ClipPoint::new(g, y, z, w),
+        5 if g.is_finite() => ClipPoint::new(x, -g, z, w),
+        6 if g.is_finite() => ClipPoint::new(x, g, z, w),
+        _ => p,
+    }
 }
 
 /// Outcode of the view volume proper (guard 1): bit i set when outside
@@ -59,9 +80,18 @@ pub(crate) fn clip_polygon<V: Affine>(
                 scratch.push(a);
             }
             if (da >= 0.0) != (db >= 0.0) {
-                // The crossing point; t is in [0, 1] because the signs differ.
-                let t = da / (da - db);
-                scratch.push((lerp(a.0, b.0, t), lerp(a.1, b.1, t)));
+                // The crossing point, always from the inside vertex, so the
+                // two triangles sharing an edge compute bit-identical new
+                // vertices whichever way they run along it. t is in [0, 1]
+                // because the signs differ.
+                let (inside, outside, d_in, d_out) = if da >= 0.0 {
+                    (a, b, da, db)
+                } else {
+                    (b, a, db, da)
+                };
+                let t = (d_in / (d_in - d_out)) as f32;
+                let p = onto_plane(lerp(inside.0, outside.0, t), plane, guard);
+                scratch.push((p, lerp(inside.1, outside.1, t)));
             }
         }
         core::mem::swap(out, scratch);

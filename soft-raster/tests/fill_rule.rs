@@ -71,7 +71,10 @@ fn top_and_left_edges_in_bottom_and_right_out() {
     let (cov, _) = draw(&[UPPER_LEFT, LOWER_RIGHT]);
     let got = covered(&cov);
     assert_eq!(got.len(), 64);
-    assert!(got.iter().all(|&(x, y)| (2..10).contains(&x) && (2..10).contains(&y)));
+    assert!(
+        got.iter()
+            .all(|&(x, y)| (2..10).contains(&x) && (2..10).contains(&y))
+    );
 }
 
 #[test]
@@ -81,7 +84,10 @@ fn horizontal_bottom_edge_and_vertical_right_edge_excluded() {
     let (cov, _) = draw(&[[(20.5, 10.5), (30.5, 20.5), (10.5, 20.5)]]);
     let got = covered(&cov);
     assert!(got.iter().all(|&(_, y)| y < 20), "bottom edge row drawn");
-    assert!(!got.contains(&(20, 10)), "apex pixel centre lies on a right edge");
+    assert!(
+        !got.contains(&(20, 10)),
+        "apex pixel centre lies on a right edge"
+    );
     assert!(got.contains(&(11, 19)) && got.contains(&(28, 19)) && !got.contains(&(29, 19)));
     // Row 10 + k holds x = 20 − k ..= 20 + k − 1: 2k pixels.
     assert_eq!(got.len(), (0..10).map(|k| 2 * k).sum::<usize>());
@@ -148,9 +154,20 @@ fn windings_and_facing_cull() {
             ..PipelineState::default()
         };
         let stats = Rasterizer::<f32>::new()
-            .draw(&mut target, &state, &clip, &[0, 1, 2], |p| (*p, 0.0), |f| {
-                Some(if f.front_facing { red() } else { typed_math::linear_rgba(0.0, 1.0, 0.0, 1.0) })
-            })
+            .draw(
+                &mut target,
+                &state,
+                &clip,
+                &[0, 1, 2],
+                |p| (*p, 0.0),
+                |f| {
+                    Some(if f.front_facing {
+                        red()
+                    } else {
+                        typed_math::linear_rgba(0.0, 1.0, 0.0, 1.0)
+                    })
+                },
+            )
             .unwrap();
         (target.color_at(3, 3).unwrap(), stats)
     };
@@ -162,7 +179,11 @@ fn windings_and_facing_cull() {
     assert_eq!(c.to_array(), [1.0, 0.0, 0.0, 1.0], "front face");
     let (c, s) = run(cw_ndc, CullMode::None, FrontFace::Ccw);
     assert_eq!(s.triangles_rasterized, 1);
-    assert_eq!(c.to_array(), [0.0, 1.0, 0.0, 1.0], "back face seen from behind");
+    assert_eq!(
+        c.to_array(),
+        [0.0, 1.0, 0.0, 1.0],
+        "back face seen from behind"
+    );
     let (c, s) = run(cw_ndc, CullMode::Front, FrontFace::Cw);
     assert_eq!((s.culled_facing, c.a()), (1, 0.0));
     let (c, s) = run(ccw_ndc, CullMode::Front, FrontFace::Cw);
