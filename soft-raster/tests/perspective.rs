@@ -3,9 +3,6 @@
 //! sub-pixel snapping puts them); `Linear` measurably differs;
 //! `Flat` takes the provoking (first) vertex.
 
-mod common;
-
-use common::*;
 use soft_raster::{ColorFormat, CullMode, Interpolation, PipelineState, Rasterizer, Target};
 use typed_math::{ClipPoint, linear_rgba};
 
