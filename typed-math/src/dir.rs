@@ -2,6 +2,7 @@
 
 use core::marker::PhantomData;
 
+use crate::value::impl_components;
 use crate::{Frame, Normal3, Vec3};
 
 /// A unit-length direction in frame `F` (light directions, view directions,
@@ -43,6 +44,8 @@ const _: () = {
     assert!(core::mem::size_of::<Dir3<crate::World>>() == core::mem::size_of::<glam::Vec3>());
     assert!(core::mem::align_of::<Dir3<crate::World>>() == core::mem::align_of::<glam::Vec3>());
 };
+
+impl_components!(Dir3, glam::Vec3, x, y, z);
 
 #[cfg(feature = "mint")]
 impl<F> From<Dir3<F>> for mint::Vector3<f32> {
@@ -137,21 +140,6 @@ impl<F> Dir3<F> {
     #[inline(always)]
     pub fn dot(self, other: Self) -> f32 {
         self.0.dot(other.0)
-    }
-    /// The x component.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y component.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
-    /// The z component.
-    #[inline(always)]
-    pub const fn z(self) -> f32 {
-        self.0.z
     }
 }
 

@@ -2,7 +2,7 @@
 
 use core::marker::PhantomData;
 
-use crate::value::{impl_linear_ops, impl_tagged_value};
+use crate::value::{impl_components, impl_linear_ops, impl_tagged_value};
 use crate::{Dir3, Vec3};
 
 /// A surface normal in frame `F`, not necessarily unit length.
@@ -24,28 +24,9 @@ impl_tagged_value!(Normal3, glam::Vec3, mint::Vector3<f32>);
 // Sums and scalings of normals stay normals: smooth vertex normals are the
 // (weighted) sum of face normals.
 impl_linear_ops!(Normal3, glam::Vec3);
+impl_components!(Normal3, glam::Vec3, new, x, y, z);
 
 impl<F> Normal3<F> {
-    /// A normal from its components.
-    #[inline(always)]
-    pub const fn new(x: f32, y: f32, z: f32) -> Self {
-        Self::from_glam(glam::Vec3::new(x, y, z))
-    }
-    /// The x component.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y component.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
-    /// The z component.
-    #[inline(always)]
-    pub const fn z(self) -> f32 {
-        self.0.z
-    }
     /// Pairing with a tangent vector: zero when the vector lies in the
     /// surface.
     #[inline(always)]

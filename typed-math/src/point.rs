@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, Mul, Sub, SubAssign};
 
-use crate::value::impl_tagged_value;
+use crate::value::{impl_components, impl_tagged_value};
 use crate::{Affine, Vec2, Vec3};
 
 /// A 2D position in frame `F` (pixel positions, texture coordinates, ...).
@@ -26,6 +26,8 @@ pub struct Point3<F>(pub(crate) glam::Vec3, pub(crate) PhantomData<fn() -> F>);
 
 impl_tagged_value!(Point2, glam::Vec2, mint::Point2<f32>);
 impl_tagged_value!(Point3, glam::Vec3, mint::Point3<f32>);
+impl_components!(Point2, glam::Vec2, new, x, y);
+impl_components!(Point3, glam::Vec3, new, x, y, z);
 
 /// Implemented by what may be added to (or subtracted from) the point type
 /// `P`: only the vector of the same dimension and frame.
@@ -174,21 +176,6 @@ impl<F> Point2<F> {
     /// The origin of frame `F`.
     pub const ORIGIN: Self = Self::from_glam(glam::Vec2::ZERO);
 
-    /// A point from its coordinates.
-    #[inline(always)]
-    pub const fn new(x: f32, y: f32) -> Self {
-        Self::from_glam(glam::Vec2::new(x, y))
-    }
-    /// The x coordinate.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y coordinate.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
     /// Distance to another point.
     #[inline(always)]
     pub fn distance(self, other: Self) -> f32 {
@@ -205,26 +192,6 @@ impl<F> Point3<F> {
     /// The origin of frame `F`.
     pub const ORIGIN: Self = Self::from_glam(glam::Vec3::ZERO);
 
-    /// A point from its coordinates.
-    #[inline(always)]
-    pub const fn new(x: f32, y: f32, z: f32) -> Self {
-        Self::from_glam(glam::Vec3::new(x, y, z))
-    }
-    /// The x coordinate.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y coordinate.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
-    /// The z coordinate.
-    #[inline(always)]
-    pub const fn z(self) -> f32 {
-        self.0.z
-    }
     /// Distance to another point.
     #[inline(always)]
     pub fn distance(self, other: Self) -> f32 {

@@ -204,4 +204,30 @@ macro_rules! impl_linear_ops {
     };
 }
 
-pub(crate) use {impl_linear_ops, impl_tagged_value};
+/// Implements component accessors and, with `new`, the component
+/// constructor, for a wrapper over a glam vector type.
+macro_rules! impl_components {
+    ($ty:ident, $glam:ty, new, $($c:ident),+) => {
+        impl<F> $ty<F> {
+            #[doc = concat!("A `", stringify!($ty), "` from its components.")]
+            #[inline(always)]
+            pub const fn new($($c: f32),+) -> Self {
+                Self::from_glam(<$glam>::new($($c),+))
+            }
+        }
+        $crate::value::impl_components!($ty, $glam, $($c),+);
+    };
+    ($ty:ident, $glam:ty, $($c:ident),+) => {
+        impl<F> $ty<F> {
+            $(
+                #[doc = concat!("The ", stringify!($c), " component.")]
+                #[inline(always)]
+                pub const fn $c(self) -> f32 {
+                    self.0.$c
+                }
+            )+
+        }
+    };
+}
+
+pub(crate) use {impl_components, impl_linear_ops, impl_tagged_value};

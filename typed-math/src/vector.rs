@@ -2,7 +2,7 @@
 
 use core::marker::PhantomData;
 
-use crate::value::{impl_linear_ops, impl_tagged_value};
+use crate::value::{impl_components, impl_linear_ops, impl_tagged_value};
 use crate::{Dir3, Normal3};
 
 /// A 2D displacement in frame `F`.
@@ -27,6 +27,8 @@ impl_tagged_value!(Vec2, glam::Vec2, mint::Vector2<f32>);
 impl_tagged_value!(Vec3, glam::Vec3, mint::Vector3<f32>);
 impl_linear_ops!(Vec2, glam::Vec2);
 impl_linear_ops!(Vec3, glam::Vec3);
+impl_components!(Vec2, glam::Vec2, new, x, y);
+impl_components!(Vec3, glam::Vec3, new, x, y, z);
 
 impl<F> Vec2<F> {
     /// The zero vector.
@@ -36,21 +38,6 @@ impl<F> Vec2<F> {
     /// Unit y.
     pub const Y: Self = Self::from_glam(glam::Vec2::Y);
 
-    /// A vector from its components.
-    #[inline(always)]
-    pub const fn new(x: f32, y: f32) -> Self {
-        Self::from_glam(glam::Vec2::new(x, y))
-    }
-    /// The x component.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y component.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
     /// Dot product.
     #[inline(always)]
     pub fn dot(self, other: Self) -> f32 {
@@ -95,26 +82,6 @@ impl<F> Vec3<F> {
     /// Unit z.
     pub const Z: Self = Self::from_glam(glam::Vec3::Z);
 
-    /// A vector from its components.
-    #[inline(always)]
-    pub const fn new(x: f32, y: f32, z: f32) -> Self {
-        Self::from_glam(glam::Vec3::new(x, y, z))
-    }
-    /// The x component.
-    #[inline(always)]
-    pub const fn x(self) -> f32 {
-        self.0.x
-    }
-    /// The y component.
-    #[inline(always)]
-    pub const fn y(self) -> f32 {
-        self.0.y
-    }
-    /// The z component.
-    #[inline(always)]
-    pub const fn z(self) -> f32 {
-        self.0.z
-    }
     /// Dot product.
     #[inline(always)]
     pub fn dot(self, other: Self) -> f32 {
