@@ -171,28 +171,8 @@ pub trait WgslStruct: WgslType {
 /// (`Pod` refuses implicit padding); the naga layout test checks the rest.
 #[macro_export]
 macro_rules! wgsl_struct {
-    ($(#[$meta:meta])* pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)? }) => {
-        $(#[$meta])*
-        #[repr(C)]
-        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-        pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
-
-        impl $crate::layout::WgslType for $name {
-            fn wgsl_type() -> String {
-                stringify!($name).to_owned()
-            }
-        }
-        impl $crate::layout::WgslStruct for $name {
-            const NAME: &'static str = stringify!($name);
-            fn members() -> Vec<$crate::layout::WgslMember> {
-                vec![$($crate::layout::WgslMember {
-                    name: stringify!($field),
-                    wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
-                    offset: core::mem::offset_of!($name, $field),
-                    location: None,
-                }),*]
-            }
-        }
+    ($($item:tt)*) => {
+        $crate::__wgsl_struct!(false, $($item)*);
     };
 }
 
@@ -201,7 +181,20 @@ macro_rules! wgsl_struct {
 /// numbered in field order, and a [`VertexLayout`] for the GPU pipeline.
 #[macro_export]
 macro_rules! wgsl_vertex {
-    ($(#[$meta:meta])* pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)? }) => {
+    ($(#[$meta:meta])* pub struct $name:ident $body:tt) => {
+        $crate::__wgsl_struct!(true, $(#[$meta])* pub struct $name $body);
+        impl $crate::layout::VertexLayout for $name {}
+    };
+}
+
+/// The body of [`wgsl_struct!`](crate::wgsl_struct) and
+/// [`wgsl_vertex!`](crate::wgsl_vertex); `$numbered` gives fields locations.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __wgsl_struct {
+    ($numbered:literal, $(#[$meta:meta])* pub struct $name:ident {
+        $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
+    }) => {
         $(#[$meta])*
         #[repr(C)]
         #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
@@ -221,13 +214,14 @@ macro_rules! wgsl_vertex {
                     offset: core::mem::offset_of!($name, $field),
                     location: None,
                 }),*];
-                for (location, m) in members.iter_mut().enumerate() {
-                    m.location = Some(location as u32);
+                if $numbered {
+                    for (location, m) in members.iter_mut().enumerate() {
+                        m.location = Some(location as u32);
+                    }
                 }
                 members
             }
         }
-        impl $crate::layout::VertexLayout for $name {}
     };
 }
 
