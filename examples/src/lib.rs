@@ -3,6 +3,7 @@
 //! chosen by cargo feature.
 #![warn(missing_docs)]
 
+pub mod camera;
 pub mod metrics;
 pub mod scenes;
 

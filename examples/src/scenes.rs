@@ -54,7 +54,11 @@ pub fn checker(
     let pixels = (0..size * size)
         .map(|i| {
             let (x, y) = (i % size, i / size);
-            if (x / cell + y / cell).is_multiple_of(2) { a } else { b }
+            if (x / cell + y / cell).is_multiple_of(2) {
+                a
+            } else {
+                b
+            }
         })
         .collect();
     Ok(Image::from_pixels(size, size, pixels)?)

@@ -48,7 +48,10 @@ impl GpuBackend {
             let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("frame uniforms"),
                 layout: &pipelines.frame_layout,
-                entries: &[wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() }],
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: frame_buffer.as_entire_binding(),
+                }],
             });
             (pipelines, frame_buffer, frame_group)
         })?;
@@ -95,13 +98,27 @@ impl GpuBackend {
         let (w, h) = (scene.camera.width, scene.camera.height);
         let max = self.ctx.device.limits().max_texture_dimension_2d;
         if w > max || h > max {
-            return Err(GpuError::Image(shaders::ImageError::InvalidSize { width: w, height: h }));
+            return Err(GpuError::Image(shaders::ImageError::InvalidSize {
+                width: w,
+                height: h,
+            }));
         }
-        let Self { ctx, pipelines, resources, offscreen, frame_buffer, frame_group, instance_buffer, instance_stride } =
-            self;
+        let Self {
+            ctx,
+            pipelines,
+            resources,
+            offscreen,
+            frame_buffer,
+            frame_group,
+            instance_buffer,
+            instance_stride,
+        } = self;
         let stride = *instance_stride;
         ctx.scoped(|| {
-            if offscreen.as_ref().is_none_or(|o| (o.width, o.height) != (w, h)) {
+            if offscreen
+                .as_ref()
+                .is_none_or(|o| (o.width, o.height) != (w, h))
+            {
                 *offscreen = Some(Offscreen::new(&ctx.device, w, h));
             }
             let offscreen = offscreen.as_ref().expect("created above");
@@ -109,21 +126,35 @@ impl GpuBackend {
 
             // Upload what is new; drop what the scene no longer uses.
             let mesh_ids: Vec<_> = scene.instances.iter().map(|i| i.mesh.id()).collect();
-            let texture_ids: Vec<_> =
-                scene.instances.iter().filter_map(|i| i.material.texture.as_ref().map(|t| t.id())).collect();
+            let texture_ids: Vec<_> = scene
+                .instances
+                .iter()
+                .filter_map(|i| i.material.texture.as_ref().map(|t| t.id()))
+                .collect();
             resources.retain(&mesh_ids, &texture_ids);
             for inst in &scene.instances {
                 resources.mesh(&ctx.device, &inst.mesh);
-                if let (Shading::Textured, Some(tex)) = (inst.material.shading, &inst.material.texture) {
+                if let (Shading::Textured, Some(tex)) =
+                    (inst.material.shading, &inst.material.texture)
+                {
                     resources.texture(&ctx.device, &ctx.queue, &pipelines.texture_layout, tex);
                 }
-                pipelines.get(&ctx.device, inst.material.shading, inst.material.blend, format);
+                pipelines.get(
+                    &ctx.device,
+                    inst.material.shading,
+                    inst.material.blend,
+                    format,
+                );
             }
 
             // Uniforms: one frame block, one dynamically offset block per instance.
-            ctx.queue.write_buffer(frame_buffer, 0, bytemuck::bytes_of(&frame));
+            ctx.queue
+                .write_buffer(frame_buffer, 0, bytemuck::bytes_of(&frame));
             let needed = instances.len().max(1);
-            if instance_buffer.as_ref().is_none_or(|(_, _, cap)| *cap < needed) {
+            if instance_buffer
+                .as_ref()
+                .is_none_or(|(_, _, cap)| *cap < needed)
+            {
                 let capacity = needed.next_power_of_two();
                 let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("instance uniforms"),
@@ -145,11 +176,13 @@ impl GpuBackend {
                 });
                 *instance_buffer = Some((buffer, group, capacity));
             }
-            let (instance_buffer, instance_group, _) = instance_buffer.as_ref().expect("allocated above");
+            let (instance_buffer, instance_group, _) =
+                instance_buffer.as_ref().expect("allocated above");
             let mut staging = vec![0u8; stride as usize * instances.len()];
             for (i, u) in instances.iter().enumerate() {
                 let at = i * stride as usize;
-                staging[at..at + size_of::<InstanceUniforms>()].copy_from_slice(bytemuck::bytes_of(u));
+                staging[at..at + size_of::<InstanceUniforms>()]
+                    .copy_from_slice(bytemuck::bytes_of(u));
             }
             if !staging.is_empty() {
                 ctx.queue.write_buffer(instance_buffer, 0, &staging);
@@ -165,7 +198,12 @@ impl GpuBackend {
                         depth_slice: None,
                         resolve_target: None,
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color { r: c[0], g: c[1], b: c[2], a: c[3] }),
+                            load: wgpu::LoadOp::Clear(wgpu::Color {
+                                r: c[0],
+                                g: c[1],
+                                b: c[2],
+                                a: c[3],
+                            }),
                             store: wgpu::StoreOp::Store,
                         },
                     })],
@@ -210,6 +248,9 @@ impl Backend for GpuBackend {
 
     fn render(&mut self, scene: &Scene) -> Result<Image, GpuError> {
         let submission = self.render_inner(scene, None, COLOR_FORMAT, true)?;
-        self.offscreen.as_ref().expect("rendered above").read(&self.ctx, submission)
+        self.offscreen
+            .as_ref()
+            .expect("rendered above")
+            .read(&self.ctx, submission)
     }
 }

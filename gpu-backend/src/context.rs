@@ -32,7 +32,10 @@ impl GpuContext {
 
     /// A device on an adapter of `instance`, compatible with `surface` if
     /// given.
-    pub fn from_instance(instance: &wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<Self, GpuError> {
+    pub fn from_instance(
+        instance: &wgpu::Instance,
+        surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Self, GpuError> {
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
             force_fallback_adapter: false,
@@ -62,7 +65,13 @@ impl GpuContext {
                 slot.get_or_insert_with(|| error.to_string());
             }
         }));
-        Ok(Self { adapter, device, queue, lost, uncaptured })
+        Ok(Self {
+            adapter,
+            device,
+            queue,
+            lost,
+            uncaptured,
+        })
     }
 
     /// Human-readable name of the adapter ("llvmpipe (LLVM 15.0.6, 256 bits)").
@@ -93,7 +102,10 @@ impl GpuContext {
     /// Waits until `submission` has finished, with [`GPU_TIMEOUT`].
     pub fn wait(&self, submission: wgpu::SubmissionIndex) -> Result<(), GpuError> {
         self.device
-            .poll(wgpu::PollType::Wait { submission_index: Some(submission), timeout: Some(GPU_TIMEOUT) })
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(submission),
+                timeout: Some(GPU_TIMEOUT),
+            })
             .map_err(|e| GpuError::Timeout(e.to_string()))?;
         self.check_alive()
     }

@@ -24,6 +24,8 @@ pub enum GpuError {
     Timeout(String),
     /// Reading the rendered image back failed.
     Readback(String),
+    /// A window surface could not be created, configured or acquired.
+    Surface(String),
     /// The scene is invalid.
     Scene(SceneError),
     /// The output image could not be built.
@@ -51,6 +53,7 @@ impl fmt::Display for GpuError {
             Self::DeviceLost(m) => write!(f, "GPU device lost: {m}"),
             Self::Timeout(m) => write!(f, "waiting for the GPU failed: {m}"),
             Self::Readback(m) => write!(f, "reading the image back from the GPU failed: {m}"),
+            Self::Surface(m) => write!(f, "window surface error: {m}"),
             Self::Scene(e) => e.fmt(f),
             Self::Image(e) => e.fmt(f),
         }
@@ -74,7 +77,10 @@ impl From<GpuError> for RenderError {
         match e {
             GpuError::Scene(e) => RenderError::Scene(e),
             GpuError::Image(e) => RenderError::Image(e),
-            other => RenderError::Backend { backend: "wgpu", message: other.to_string() },
+            other => RenderError::Backend {
+                backend: "wgpu",
+                message: other.to_string(),
+            },
         }
     }
 }

@@ -16,9 +16,16 @@ pub mod context;
 mod error;
 mod offscreen;
 mod pipelines;
+#[cfg(feature = "surface")]
+pub mod present;
 mod resources;
 
 pub use backend::GpuBackend;
 pub use context::GpuContext;
 pub use error::GpuError;
 pub use pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
+#[cfg(feature = "surface")]
+pub use present::{Frame, Presenter};
+/// The wgpu version this backend is built on, for callers that create
+/// surfaces or pass texture views.
+pub use wgpu;

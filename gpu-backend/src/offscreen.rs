@@ -26,7 +26,11 @@ pub(crate) struct Offscreen {
 
 impl Offscreen {
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
         let texture = |label, format, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -44,7 +48,11 @@ impl Offscreen {
             COLOR_FORMAT,
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         );
-        let depth = texture("offscreen depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let depth = texture(
+            "offscreen depth",
+            DEPTH_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: padded_row_bytes(width) as u64 * height as u64,
@@ -78,13 +86,21 @@ impl Offscreen {
                     rows_per_image: Some(self.height),
                 },
             },
-            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
         );
     }
 
     /// Maps the readback buffer (after the copy was submitted) and removes
     /// the row padding.
-    pub fn read(&self, ctx: &GpuContext, submission: wgpu::SubmissionIndex) -> Result<Image, GpuError> {
+    pub fn read(
+        &self,
+        ctx: &GpuContext,
+        submission: wgpu::SubmissionIndex,
+    ) -> Result<Image, GpuError> {
         let slice = self.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |result| {
@@ -95,7 +111,9 @@ impl Offscreen {
             .map_err(|e| GpuError::Readback(format!("map callback never ran: {e}")))?
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let bytes = {
-            let view = slice.get_mapped_range().map_err(|e| GpuError::Readback(e.to_string()))?;
+            let view = slice
+                .get_mapped_range()
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
             let padded = padded_row_bytes(self.width) as usize;
             let row = self.width as usize * 4;
             let mut bytes = Vec::with_capacity(row * self.height as usize);

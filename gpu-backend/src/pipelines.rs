@@ -49,12 +49,28 @@ fn blend_state(blend: Blend) -> Option<wgpu::BlendState> {
     match blend {
         Blend::Replace => None,
         Blend::AlphaOver => Some(wgpu::BlendState {
-            color: BlendComponent { src_factor: F::SrcAlpha, dst_factor: F::OneMinusSrcAlpha, operation: Op::Add },
-            alpha: BlendComponent { src_factor: F::One, dst_factor: F::OneMinusSrcAlpha, operation: Op::Add },
+            color: BlendComponent {
+                src_factor: F::SrcAlpha,
+                dst_factor: F::OneMinusSrcAlpha,
+                operation: Op::Add,
+            },
+            alpha: BlendComponent {
+                src_factor: F::One,
+                dst_factor: F::OneMinusSrcAlpha,
+                operation: Op::Add,
+            },
         }),
         Blend::Additive => Some(wgpu::BlendState {
-            color: BlendComponent { src_factor: F::SrcAlpha, dst_factor: F::One, operation: Op::Add },
-            alpha: BlendComponent { src_factor: F::One, dst_factor: F::One, operation: Op::Add },
+            color: BlendComponent {
+                src_factor: F::SrcAlpha,
+                dst_factor: F::One,
+                operation: Op::Add,
+            },
+            alpha: BlendComponent {
+                src_factor: F::One,
+                dst_factor: F::One,
+                operation: Op::Add,
+            },
         }),
     }
 }
@@ -97,7 +113,11 @@ impl Pipelines {
         });
         let textured_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("textured"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&instance_layout), Some(&texture_layout)],
+            bind_group_layouts: &[
+                Some(&frame_layout),
+                Some(&instance_layout),
+                Some(&texture_layout),
+            ],
             immediate_size: 0,
         });
         Self {
@@ -125,56 +145,62 @@ impl Pipelines {
                 source: wgpu::ShaderSource::Wgsl(wgsl_source(shading).into()),
             })
         });
-        let layout = if shading == Shading::Textured { &self.textured_layout } else { &self.plain_layout };
-        self.pipelines.entry((shading, blend, format)).or_insert_with(|| {
-            let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
-                .into_iter()
-                .map(|a| wgpu::VertexAttribute {
-                    format: vertex_format(a.format),
-                    offset: a.offset,
-                    shader_location: a.location,
+        let layout = if shading == Shading::Textured {
+            &self.textured_layout
+        } else {
+            &self.plain_layout
+        };
+        self.pipelines
+            .entry((shading, blend, format))
+            .or_insert_with(|| {
+                let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
+                    .into_iter()
+                    .map(|a| wgpu::VertexAttribute {
+                        format: vertex_format(a.format),
+                        offset: a.offset,
+                        shader_location: a.location,
+                    })
+                    .collect();
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some("shading pipeline"),
+                    layout: Some(layout),
+                    vertex: wgpu::VertexState {
+                        module,
+                        entry_point: Some("vs_main"),
+                        compilation_options: Default::default(),
+                        buffers: &[Some(wgpu::VertexBufferLayout {
+                            array_stride: Vertex::stride(),
+                            step_mode: wgpu::VertexStepMode::Vertex,
+                            attributes: &attributes,
+                        })],
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        front_face: wgpu::FrontFace::Ccw,
+                        cull_mode: Some(wgpu::Face::Back),
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(blend.writes_depth()),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: Default::default(),
+                    fragment: Some(wgpu::FragmentState {
+                        module,
+                        entry_point: Some("fs_main"),
+                        compilation_options: Default::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format,
+                            blend: blend_state(blend),
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
                 })
-                .collect();
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("shading pipeline"),
-                layout: Some(layout),
-                vertex: wgpu::VertexState {
-                    module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: Vertex::stride(),
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &attributes,
-                    })],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    front_face: wgpu::FrontFace::Ccw,
-                    cull_mode: Some(wgpu::Face::Back),
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(blend.writes_depth()),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: blend_state(blend),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
             })
-        })
     }
 }

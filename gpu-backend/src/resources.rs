@@ -48,7 +48,11 @@ impl Resources {
     ) -> &GpuTexture {
         self.textures.entry(texture.id()).or_insert_with(|| {
             let image = texture.image();
-            let size = wgpu::Extent3d { width: image.width(), height: image.height(), depth_or_array_layers: 1 };
+            let size = wgpu::Extent3d {
+                width: image.width(),
+                height: image.height(),
+                depth_or_array_layers: 1,
+            };
             let gpu = device.create_texture_with_data(
                 queue,
                 &wgpu::TextureDescriptor {
@@ -86,8 +90,14 @@ impl Resources {
                 label: Some("albedo"),
                 layout,
                 entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
-                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&sampler) },
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&sampler),
+                    },
                 ],
             });
             GpuTexture { bind_group }

@@ -1,0 +1,1 @@
+//! Placeholder: the viewer test is added in the next commit.
