@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The project's whole test suite: the command the README names and CI runs.
 # Installs what is missing on a fresh machine (Mesa's Vulkan driver for the
-# GPU tests, Xvfb for the viewer test), then runs formatting, lints, every
-# test in the workspace with every feature (CPU and GPU backends), and the
-# no_std build of typed-math.
+# GPU tests, Xvfb and xwd (x11-apps) for the viewer test), then runs
+# formatting, lints, every test in the workspace with every feature (CPU and
+# GPU backends, the viewer), and the no_std build of typed-math.
 #
 # GPU tests never skip silently: without a Vulkan adapter they fail with
 # instructions. Set TYPED3D_SKIP_GPU_TESTS=1 to skip them explicitly.
@@ -12,9 +12,9 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
 
-step "system packages (mesa-vulkan-drivers, xvfb)"
+step "system packages (mesa-vulkan-drivers, xvfb, x11-apps)"
 missing=()
-for pkg in mesa-vulkan-drivers xvfb xauth; do
+for pkg in mesa-vulkan-drivers xvfb x11-apps xauth; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
 done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -62,6 +62,10 @@ const USAGE: &str = "usage: viewer [SCENE] [--backend gpu|cpu] [--size WxH] \
 fn main() {
     let options = match Options::parse(std::env::args().skip(1)) {
         Ok(o) => o,
+        Err(e) if e == "help" => {
+            println!("{USAGE}\n(controls: see the top of examples/src/bin/viewer.rs)");
+            return;
+        }
         Err(e) => {
             eprintln!("viewer: {e}\n{USAGE}");
             std::process::exit(2);
@@ -143,7 +147,7 @@ impl Options {
                     );
                 }
                 "--quit-on-stdin-eof" => o.quit_on_stdin_eof = true,
-                "-h" | "--help" => return Err("help requested".into()),
+                "-h" | "--help" => return Err("help".into()),
                 s if s.starts_with('-') => return Err(format!("unknown option {s:?}")),
                 s if scene.is_none() => scene = Some(s.to_string()),
                 s => return Err(format!("unexpected argument {s:?}")),
@@ -387,7 +391,9 @@ impl Viewer {
         let instance = wgpu::Instance::new(desc);
         let surface = instance.create_surface(window.clone()).map_err(|e| {
             GpuError::Surface(format!(
-                "cannot create a Vulkan surface for the window: {e}"
+                "cannot create a Vulkan surface for the window ({e}); is a Vulkan driver \
+                 installed? On Debian/Ubuntu `apt-get install mesa-vulkan-drivers` provides \
+                 lavapipe, which works without a GPU"
             ))
             .to_string()
         })?;
