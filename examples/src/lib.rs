@@ -1,6 +1,6 @@
 //! Shared code of the example programs and cross-backend tests: the named
-//! test scenes, the showcase, image-difference metrics, and the backend
-//! chosen by cargo feature.
+//! test scenes, the showcase, image-difference metrics, the viewer's
+//! cameras, and the backend chosen by cargo feature.
 #![warn(missing_docs)]
 
 pub mod camera;

@@ -7,6 +7,10 @@
 //! uniforms straight from the typed `Pod` structs of `shaders`. Runs on any
 //! Vulkan adapter, including Mesa's lavapipe on machines without a GPU.
 //!
+//! With the `surface` feature, [`present::Presenter`] shows frames in a
+//! window: the GPU backend renders straight into the surface texture
+//! ([`GpuBackend::render_to_view`]) and CPU-rendered images are blitted.
+//!
 //! Errors never panic: no adapter, validation, out-of-memory, device loss
 //! and timeouts are all [`GpuError`]s.
 #![warn(missing_docs)]

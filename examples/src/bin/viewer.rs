@@ -31,6 +31,13 @@
 //! window's surface texture; CPU frames are uploaded and blitted through the
 //! same surface), `R` resets the camera, `Esc` quits. The title shows the
 //! backend, the camera and the frame time.
+//!
+//! The window is X11 (winit's `x11` feature only, to keep the build small;
+//! Wayland desktops run it through XWayland). Both backends' frames go
+//! through wgpu, so a Vulkan adapter is needed even for the CPU backend
+//! (`apt-get install mesa-vulkan-drivers` gives lavapipe on machines without
+//! a GPU). Errors (no display, no adapter, surface errors) are printed and
+//! exit with status 1; bad arguments exit with status 2.
 
 use std::collections::HashSet;
 use std::io::{Read, Write};
@@ -308,6 +315,12 @@ impl ApplicationHandler<UserEvent> for App {
             Some(deadline) if Instant::now() >= deadline => event_loop.exit(),
             Some(deadline) => event_loop.set_control_flow(ControlFlow::WaitUntil(deadline)),
             None if viewer.lingering => {}
+            // Minimised: sleep until the window system sends a resize.
+            None if viewer.window.inner_size().width == 0
+                || viewer.window.inner_size().height == 0 =>
+            {
+                event_loop.set_control_flow(ControlFlow::Wait)
+            }
             None => {
                 event_loop.set_control_flow(ControlFlow::Poll);
                 viewer.window.request_redraw();
@@ -567,8 +580,8 @@ impl Viewer {
 
         let ctx = self.gpu.context();
         let Some(frame) = self.presenter.acquire(ctx).map_err(|e| e.to_string())? else {
-            // Skipped (minimised, or the swapchain was just reconfigured).
-            self.window.request_redraw();
+            // Skipped (occluded, or the swapchain was just reconfigured):
+            // `about_to_wait` asks for the next frame.
             return Ok(());
         };
         match self.backend {
