@@ -7,6 +7,10 @@
 //! uniforms straight from the typed `Pod` structs of `shaders`. Runs on any
 //! Vulkan adapter, including Mesa's lavapipe on machines without a GPU.
 //!
+//! With the `surface` feature, [`present::Presenter`] shows frames in a
+//! window: the GPU backend renders straight into the surface texture
+//! ([`GpuBackend::render_to_view`]) and CPU-rendered images are blitted.
+//!
 //! Errors never panic: no adapter, validation, out-of-memory, device loss
 //! and timeouts are all [`GpuError`]s.
 #![warn(missing_docs)]
@@ -16,9 +20,16 @@ pub mod context;
 mod error;
 mod offscreen;
 mod pipelines;
+#[cfg(feature = "surface")]
+pub mod present;
 mod resources;
 
 pub use backend::GpuBackend;
 pub use context::GpuContext;
 pub use error::GpuError;
 pub use pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
+#[cfg(feature = "surface")]
+pub use present::{Frame, Presenter};
+/// The wgpu version this backend is built on, for callers that create
+/// surfaces or pass texture views.
+pub use wgpu;
