@@ -14,9 +14,73 @@ use crate::state::Blend;
 static THRESHOLDS: LazyLock<[f32; 255]> =
     LazyLock::new(|| core::array::from_fn(|k| srgb_decode((k as f32 + 0.5) / 255.0)));
 
+/// Bits of an f32 dropped to index [`START`]: 128 buckets per octave.
+const START_SHIFT: u32 = 16;
+/// One bucket past that of 1.0: every value ≥ 1 encodes to 255.
+const START_LEN: usize = (1.0f32.to_bits() >> START_SHIFT) as usize + 1;
+
+/// `START[b]` is the code of the smallest non-negative f32 whose bits
+/// shifted right by [`START_SHIFT`] are `b` (the number of thresholds at or
+/// below it). Codes are monotonic in the bits of non-negative floats, so
+/// the code of any value in bucket `b` is at least `START[b]`, and at most a
+/// couple more (buckets are narrower than the threshold spacing but for a
+/// few near zero).
+static START: LazyLock<Box<[u8]>> = LazyLock::new(|| {
+    (0..START_LEN)
+        .map(|b| {
+            let lowest = f32::from_bits((b as u32) << START_SHIFT);
+            THRESHOLDS.partition_point(|&t| t <= lowest) as u8
+        })
+        .collect()
+});
+
+/// The two tables, fetched once (each [`LazyLock`] access is an atomic
+/// load).
+#[derive(Clone, Copy)]
+pub(crate) struct Srgb8Encoder {
+    thresholds: &'static [f32; 255],
+    start: &'static [u8],
+}
+
+impl Srgb8Encoder {
+    #[inline]
+    pub(crate) fn get() -> Self {
+        Self {
+            thresholds: &THRESHOLDS,
+            start: &START,
+        }
+    }
+
+    /// [`encode_srgb8`]: a table lookup on the float's bits, then a step up
+    /// past any threshold the bucket's start lies below: the same count of
+    /// thresholds `≤ linear` as the binary search, so the same code.
+    #[inline(always)]
+    pub(crate) fn encode(self, linear: f32) -> u8 {
+        if linear.is_nan() || linear <= 0.0 {
+            return 0;
+        }
+        let bucket = (linear.to_bits() >> START_SHIFT) as usize;
+        if bucket >= START_LEN - 1 {
+            // ≥ 1.0, above every threshold (the last is below 1).
+            return 255;
+        }
+        let mut code = self.start[bucket] as usize;
+        while code < 255 && self.thresholds[code] <= linear {
+            code += 1;
+        }
+        code as u8
+    }
+}
+
 /// Linear value → 8-bit sRGB code, rounded to nearest; clamps, NaN → 0.
 #[inline]
 pub fn encode_srgb8(linear: f32) -> u8 {
+    Srgb8Encoder::get().encode(linear)
+}
+
+/// The reference encoder: a binary search over the thresholds.
+#[cfg(test)]
+fn encode_srgb8_search(linear: f32) -> u8 {
     if linear.is_nan() || linear <= 0.0 {
         return 0;
     }
@@ -53,7 +117,12 @@ fn blend(mode: Blend, src: [f32; 4], dst: [f32; 4]) -> [f32; 4] {
 /// Blends `src` over an sRGB RGBA8 pixel. As for a UNORM attachment, the
 /// source is clamped to [0, 1] before blending.
 #[inline(always)]
-pub(crate) fn merge_srgb8(mode: Blend, src: Color<LinearRgba>, dst: &mut [u8; 4]) {
+pub(crate) fn merge_srgb8(
+    enc: Srgb8Encoder,
+    mode: Blend,
+    src: Color<LinearRgba>,
+    dst: &mut [u8; 4],
+) {
     let src = src
         .to_array()
         .map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
@@ -71,9 +140,9 @@ pub(crate) fn merge_srgb8(mode: Blend, src: Color<LinearRgba>, dst: &mut [u8; 4]
         }
     };
     *dst = [
-        encode_srgb8(out[0]),
-        encode_srgb8(out[1]),
-        encode_srgb8(out[2]),
+        enc.encode(out[0]),
+        enc.encode(out[1]),
+        enc.encode(out[2]),
         encode_unorm8(out[3]),
     ];
 }
@@ -115,10 +184,40 @@ mod tests {
     }
 
     #[test]
+    fn table_encoding_matches_the_binary_search_exactly() {
+        // Every float in [0, 1] with its low 8 bits at a few values, every
+        // threshold and its neighbours, and values above 1.
+        let check = |v: f32| assert_eq!(encode_srgb8(v), encode_srgb8_search(v), "at {v:e}");
+        for hi in 0..=(1.0f32.to_bits() >> 8) {
+            for lo in [0, 1, 0x7f, 0x80, 0xfe, 0xff] {
+                check(f32::from_bits(hi << 8 | lo));
+            }
+        }
+        for &t in THRESHOLDS.iter() {
+            check(t);
+            check(f32::from_bits(t.to_bits() - 1));
+            check(f32::from_bits(t.to_bits() + 1));
+        }
+        for v in [
+            1.0,
+            1.0000001,
+            2.0,
+            1e30,
+            f32::INFINITY,
+            f32::MAX,
+            -0.0,
+            -1e-30,
+        ] {
+            check(v);
+        }
+    }
+
+    #[test]
     fn blending_in_linear_light() {
         let mut px = [0u8, 0, 0, 255];
         // Half-transparent white over black: half the light, not code 128.
         merge_srgb8(
+            Srgb8Encoder::get(),
             Blend::AlphaOver,
             Color::<LinearRgba>::new(1.0, 1.0, 1.0, 0.5),
             &mut px,

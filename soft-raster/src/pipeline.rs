@@ -8,6 +8,7 @@ use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
 
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
+use crate::merge::Srgb8Encoder;
 use crate::raster::{Fragment, TileCounts, rasterize_in_tile};
 use crate::setup::{Rejected, TriSetup, guard_band, setup};
 use crate::state::{Interpolation, PipelineState};
@@ -213,6 +214,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
             .enumerate()
             .map(|(t, mut tile)| {
                 let mut counts = TileCounts::default();
+                let enc = Srgb8Encoder::get();
                 for chunk in chunks {
                     for &tri in &chunk.bins[t] {
                         let setup = &chunk.tris[tri as usize];
@@ -224,7 +226,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                                 &chunk.extra[r - shaded.len()].1
                             }
                         });
-                        rasterize_in_tile(setup, v, &mut tile, state, fs, &mut counts);
+                        rasterize_in_tile(setup, v, &mut tile, state, fs, enc, &mut counts);
                     }
                 }
                 counts

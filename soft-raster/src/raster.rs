@@ -1,9 +1,9 @@
 //! Edge-function rasterization of one triangle within one tile, with
 //! interpolation, early depth test, fragment shading and output merge.
 
-use typed_math::{Affine, Color, LinearRgba, Point2, Screen, barycentric};
+use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
 
-use crate::merge::{merge_linear, merge_srgb8};
+use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
 use crate::setup::{HALF, ONE, TriSetup};
 use crate::state::{Interpolation, PipelineState};
 use crate::target::{ColorTileMut, TileMut, in_tile};
@@ -37,6 +37,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     tile: &mut TileMut<'_>,
     state: &PipelineState,
     fs: &FS,
+    enc: Srgb8Encoder,
     counts: &mut TileCounts,
 ) where
     V: Affine,
@@ -49,15 +50,63 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     if x0 > x1 || y0 > y1 {
         return;
     }
+    // Per-triangle constants of the interpolation: the varyings'
+    // differences to vertex 0 (what `barycentric` computes per call).
+    let interp = Interp {
+        v0: *v[0],
+        d1: v[1].diff(*v[0]),
+        d2: v[2].diff(*v[0]),
+    };
+    let step = [t.a[0] * ONE, t.a[1] * ONE, t.a[2] * ONE];
     let sx = x0 as i64 * ONE + HALF;
+    let width = (x1 - x0 + 1) as i64;
     for y in y0..=y1 {
         let sy = y as i64 * ONE + HALF;
-        let mut e: [i64; 3] = core::array::from_fn(|i| t.a[i] * sx + t.b[i] * sy + t.c[i]);
-        let step = [t.a[0] * ONE, t.a[1] * ONE, t.a[2] * ONE];
-        for x in x0..=x1 {
-            if (e[0] + t.bias[0]) | (e[1] + t.bias[1]) | (e[2] + t.bias[2]) >= 0 {
-                shade_pixel(t, v, tile, state, fs, counts, x, y, e);
+        let e: [i64; 3] = core::array::from_fn(|i| t.a[i] * sx + t.b[i] * sy + t.c[i]);
+        if width <= NARROW {
+            // Few pixels: test each.
+            let mut e = e;
+            for x in x0..=x1 {
+                if (e[0] + t.bias[0]) | (e[1] + t.bias[1]) | (e[2] + t.bias[2]) >= 0 {
+                    shade_pixel(t, &interp, tile, state, fs, enc, counts, x, y, e);
+                }
+                e[0] += step[0];
+                e[1] += step[1];
+                e[2] += step[2];
             }
+            continue;
+        }
+        // The covered span of the row, solved exactly from the edge
+        // equations: pixel x0 + k is inside edge i iff
+        // e[i] + bias[i] + k · step[i] ≥ 0.
+        let (mut k0, mut k1) = (0i64, width - 1);
+        for i in 0..3 {
+            let f = e[i] + t.bias[i];
+            let s = step[i];
+            if s > 0 {
+                if f < 0 {
+                    k0 = k0.max((-f + s - 1) / s);
+                }
+            } else if s < 0 {
+                if f < 0 {
+                    k1 = -1;
+                } else {
+                    k1 = k1.min(f / -s);
+                }
+            } else if f < 0 {
+                k1 = -1;
+            }
+        }
+        if k0 > k1 {
+            continue;
+        }
+        let mut e = [
+            e[0] + k0 * step[0],
+            e[1] + k0 * step[1],
+            e[2] + k0 * step[2],
+        ];
+        for x in x0 + k0 as u32..=x0 + k1 as u32 {
+            shade_pixel(t, &interp, tile, state, fs, enc, counts, x, y, e);
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
@@ -65,14 +114,36 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     }
 }
 
+/// Rows at most this wide are rasterized by testing every pixel; wider ones
+/// by solving for the covered span first.
+const NARROW: i64 = 4;
+
+/// Vertex 0's varyings and the differences of vertices 1 and 2 to it.
+struct Interp<V: Affine> {
+    v0: V,
+    d1: V::Diff,
+    d2: V::Diff,
+}
+
+impl<V: Affine> Interp<V> {
+    /// `barycentric(v0, v1, v2, u, w)`, with the differences precomputed
+    /// (the same operations on the same values: bit-identical).
+    #[inline(always)]
+    fn at(&self, u: f32, w: f32) -> V {
+        self.v0
+            .offset(Linear::add(self.d1.scale(u), self.d2.scale(w)))
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn shade_pixel<V, FS>(
     t: &TriSetup,
-    v: [&V; 3],
+    interp: &Interp<V>,
     tile: &mut TileMut<'_>,
     state: &PipelineState,
     fs: &FS,
+    enc: Srgb8Encoder,
     counts: &mut TileCounts,
     x: u32,
     y: u32,
@@ -96,10 +167,10 @@ fn shade_pixel<V, FS>(
             let q1 = l1 * t.inv_w[1];
             let q2 = l2 * t.inv_w[2];
             let s = 1.0 / (q0 + q1 + q2);
-            barycentric(*v[0], *v[1], *v[2], q1 * s, q2 * s)
+            interp.at(q1 * s, q2 * s)
         }
-        Interpolation::Linear => barycentric(*v[0], *v[1], *v[2], l1, l2),
-        Interpolation::Flat => *v[0],
+        Interpolation::Linear => interp.at(l1, l2),
+        Interpolation::Flat => interp.v0,
     };
     let fragment = Fragment {
         position: Point2::new(x as f32 + 0.5, y as f32 + 0.5),
@@ -116,7 +187,7 @@ fn shade_pixel<V, FS>(
         tile.depth[i] = depth;
     }
     match &mut tile.color {
-        ColorTileMut::Srgb8(px) => merge_srgb8(state.blend, color, &mut px[i]),
+        ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
         ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
     }
     counts.written += 1;

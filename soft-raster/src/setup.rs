@@ -21,6 +21,23 @@ pub(crate) fn guard_band(width: u32, height: u32) -> f32 {
     2.0 * MAX_SCREEN / width.max(height) as f32 - 1.0
 }
 
+/// `x.round() as i64` (half away from zero) for finite `x` of magnitude
+/// below 2^62, without the `roundf` library call that baseline x86-64
+/// compiles `round` to. `x - trunc(x)` is exact in f32, so comparing it
+/// with ±0.5 decides the rounding exactly as `round` does.
+#[inline(always)]
+pub(crate) fn round_to_i64(x: f32) -> i64 {
+    let t = x as i64;
+    let frac = x - t as f32;
+    if frac >= 0.5 {
+        t + 1
+    } else if frac <= -0.5 {
+        t - 1
+    } else {
+        t
+    }
+}
+
 /// A triangle ready for rasterization.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriSetup {
@@ -70,8 +87,8 @@ pub(crate) fn setup(
     for i in 0..3 {
         let ndc = p[i].perspective_divide().ok_or(Rejected::Degenerate)?;
         let s: Point3<Screen> = *viewport * ndc;
-        fx[i] = (s.x() * ONE as f32).round() as i64;
-        fy[i] = (s.y() * ONE as f32).round() as i64;
+        fx[i] = round_to_i64(s.x() * ONE as f32);
+        fy[i] = round_to_i64(s.y() * ONE as f32);
         z[i] = s.z();
         inv_w[i] = 1.0 / p[i].w();
     }
@@ -146,4 +163,41 @@ pub(crate) fn setup(
         verts,
         front_facing,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_to_i64;
+
+    #[test]
+    fn rounding_matches_round() {
+        let check = |x: f32| assert_eq!(round_to_i64(x), x.round() as i64, "at {x:e}");
+        for i in -4096..=4096 {
+            let x = i as f32 / 8.0;
+            check(x);
+            check(f32::from_bits(x.to_bits() + 1));
+            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
+        }
+        // Around 2^23 and 2^24, where f32 spacing reaches 1 and 2, and the
+        // largest values setup sees.
+        for base in [8_388_608.0f32, 16_777_216.0, 268_435_456.0] {
+            for d in -8..=8 {
+                let x = base + d as f32;
+                check(x);
+                check(-x);
+                check(f32::from_bits(x.to_bits() + 1));
+                check(f32::from_bits(x.to_bits() - 1));
+            }
+        }
+        let mut v = 0x1234_5678u32;
+        for _ in 0..100_000 {
+            v ^= v << 13;
+            v ^= v >> 17;
+            v ^= v << 5;
+            let x = f32::from_bits(v);
+            if x.is_finite() && x.abs() < 1e18 {
+                check(x);
+            }
+        }
+    }
 }
