@@ -10,7 +10,7 @@ use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::raster::{Fragment, TileCounts, rasterize_in_tile};
-use crate::setup::{Rejected, TriSetup, guard_band, setup};
+use crate::setup::{Projected, Rejected, TriSetup, guard_band, project, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
 use crate::target::{TILE, Target};
@@ -71,6 +71,10 @@ impl<V> Chunk<V> {
 pub struct Rasterizer<V> {
     pool: Option<rayon::ThreadPool>,
     shaded: Vec<ClipVertex<V>>,
+    /// Per shaded vertex: outcodes and, inside the guard band, the
+    /// projection that setup would otherwise redo for every triangle using
+    /// the vertex.
+    projected: Vec<VertexInfo>,
     chunks: Vec<Chunk<V>>,
 }
 
@@ -86,6 +90,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         Self {
             pool: None,
             shaded: Vec::new(),
+            projected: Vec::new(),
             chunks: Vec::new(),
         }
     }
@@ -100,6 +105,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         Ok(Self {
             pool: Some(pool),
             shaded: Vec::new(),
+            projected: Vec::new(),
             chunks: Vec::new(),
         })
     }
@@ -172,11 +178,25 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         VS: Fn(&I) -> (ClipPoint, V) + Sync + Send,
         FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
     {
-        // Vertex stage, in parallel, into the reused buffer.
+        let tiles = target.tile_count();
+        let ctx = SetupContext {
+            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
+            size: (target.width(), target.height()),
+            tiles_x: target.tiles_x(),
+            guard: guard_band(target.width(), target.height()),
+            state: *state,
+        };
+
+        // Vertex stage, in parallel, into the reused buffers: shading, then
+        // the per-vertex half of setup (outcodes, divide, viewport, snap).
         vertices
             .par_iter()
-            .map(vs)
-            .collect_into_vec(&mut self.shaded);
+            .map(|v| {
+                let shaded = vs(v);
+                let info = VertexInfo::new(shaded.0, &ctx);
+                (shaded, info)
+            })
+            .unzip_into_vecs(&mut self.shaded, &mut self.projected);
 
         // Primitive assembly, clipping and setup, in parallel chunks.
         let triangles = indices.len() / 3;
@@ -187,22 +207,15 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         while self.chunks.len() < n_chunks {
             self.chunks.push(Chunk::new());
         }
-        let tiles = target.tile_count();
-        let ctx = SetupContext {
-            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
-            size: (target.width(), target.height()),
-            tiles_x: target.tiles_x(),
-            guard: guard_band(target.width(), target.height()),
-            state: *state,
-        };
         let shaded = &self.shaded;
+        let projected = &self.projected;
         self.chunks[..n_chunks]
             .par_iter_mut()
             .enumerate()
             .for_each(|(c, chunk)| {
                 let start = (c * per_chunk).min(triangles);
                 let end = ((c + 1) * per_chunk).min(triangles);
-                chunk.setup_range(&indices[3 * start..3 * end], shaded, tiles, &ctx);
+                chunk.setup_range(&indices[3 * start..3 * end], shaded, projected, tiles, &ctx);
             });
 
         // Rasterization: tiles in parallel, each drawing its triangles in
@@ -251,6 +264,37 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     }
 }
 
+/// What setup needs of a vertex, computed once per vertex.
+#[derive(Clone, Copy)]
+struct VertexInfo {
+    finite: bool,
+    /// Outcodes against the view volume and the guard band.
+    view: u8,
+    guard: u8,
+    /// The projection, when inside the guard band (`None` there: the
+    /// divide failed).
+    projected: Option<Projected>,
+}
+
+impl VertexInfo {
+    #[inline(always)]
+    fn new(p: ClipPoint, ctx: &SetupContext) -> Self {
+        let finite = p.is_finite();
+        let view = outcode(p, 1.0);
+        let guard = outcode(p, ctx.guard);
+        Self {
+            finite,
+            view,
+            guard,
+            projected: if finite && guard == 0 {
+                project(p, &ctx.viewport)
+            } else {
+                None
+            },
+        }
+    }
+}
+
 struct SetupContext {
     viewport: Mat4<typed_math::Ndc, typed_math::Screen>,
     size: (u32, u32),
@@ -264,6 +308,7 @@ impl<V: Affine> Chunk<V> {
         &mut self,
         indices: &[u32],
         shaded: &[ClipVertex<V>],
+        projected: &[VertexInfo],
         tiles: usize,
         ctx: &SetupContext,
     ) {
@@ -280,23 +325,26 @@ impl<V: Affine> Chunk<V> {
         for tri in indices.chunks_exact(3) {
             self.stats.triangles_submitted += 1;
             let refs = [tri[0], tri[1], tri[2]];
-            let verts = refs.map(|i| shaded[i as usize]);
-            if verts.iter().any(|(p, _)| !p.is_finite()) {
+            let info = refs.map(|i| projected[i as usize]);
+            if info.iter().any(|v| !v.finite) {
                 self.stats.culled_non_finite += 1;
                 continue;
             }
             // Trivial reject against the view volume, trivial accept
             // against the guard band.
-            let view_codes = verts.map(|(p, _)| outcode(p, 1.0));
-            if view_codes[0] & view_codes[1] & view_codes[2] != 0 {
+            if info[0].view & info[1].view & info[2].view != 0 {
                 self.stats.culled_outside += 1;
                 continue;
             }
-            let guard_codes = verts.map(|(p, _)| outcode(p, ctx.guard));
-            if guard_codes[0] | guard_codes[1] | guard_codes[2] == 0 {
-                self.emit([verts[0].0, verts[1].0, verts[2].0], refs, ctx);
+            if info[0].guard | info[1].guard | info[2].guard == 0 {
+                let q = info.map(|v| v.projected);
+                self.emit(
+                    setup_projected(q, refs, ctx.size, ctx.state.cull, ctx.state.front_face),
+                    ctx,
+                );
                 continue;
             }
+            let verts = refs.map(|i| shaded[i as usize]);
             // Needs clipping: a convex polygon, fanned into triangles whose
             // new vertices go to `extra`.
             self.stats.triangles_clipped += 1;
@@ -317,21 +365,24 @@ impl<V: Affine> Chunk<V> {
             let poly = core::mem::take(&mut self.poly);
             for k in 1..poly.len() - 1 {
                 let p = [poly[0].0, poly[k].0, poly[k + 1].0];
-                self.emit(p, [first, first + k as u32, first + k as u32 + 1], ctx);
+                let refs = [first, first + k as u32, first + k as u32 + 1];
+                let t = setup(
+                    p,
+                    refs,
+                    &ctx.viewport,
+                    ctx.size,
+                    ctx.state.cull,
+                    ctx.state.front_face,
+                );
+                self.emit(t, ctx);
             }
             self.poly = poly;
         }
     }
 
-    fn emit(&mut self, p: [ClipPoint; 3], refs: [u32; 3], ctx: &SetupContext) {
-        match setup(
-            p,
-            refs,
-            &ctx.viewport,
-            ctx.size,
-            ctx.state.cull,
-            ctx.state.front_face,
-        ) {
+    #[inline(always)]
+    fn emit(&mut self, setup: Result<TriSetup, Rejected>, ctx: &SetupContext) {
+        match setup {
             Ok(t) => {
                 let index = self.tris.len() as u32;
                 let (tx0, tx1) = (t.min_x / TILE, t.max_x / TILE);

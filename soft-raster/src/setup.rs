@@ -21,21 +21,17 @@ pub(crate) fn guard_band(width: u32, height: u32) -> f32 {
     2.0 * MAX_SCREEN / width.max(height) as f32 - 1.0
 }
 
-/// `x.round() as i64` (half away from zero) for finite `x` of magnitude
-/// below 2^62, without the `roundf` library call that baseline x86-64
-/// compiles `round` to. `x - trunc(x)` is exact in f32, so comparing it
+/// `x.round() as i64` (half away from zero) for finite `x` below 2^62 in
+/// magnitude (setup sees below 2^29; beyond, it saturates), without the
+/// `roundf` library call that baseline x86-64 compiles `round` to. `x - trunc(x)` is exact in f32, so comparing it
 /// with ±0.5 decides the rounding exactly as `round` does.
 #[inline(always)]
 pub(crate) fn round_to_i64(x: f32) -> i64 {
     let t = x as i64;
     let frac = x - t as f32;
-    if frac >= 0.5 {
-        t + 1
-    } else if frac <= -0.5 {
-        t - 1
-    } else {
-        t
-    }
+    // Branch-free: the fraction is unpredictable.
+    t.saturating_add(i64::from(frac >= 0.5))
+        .saturating_sub(i64::from(frac <= -0.5))
 }
 
 /// A triangle ready for rasterization.
@@ -69,13 +65,54 @@ pub(crate) enum Rejected {
     Outside,
 }
 
+/// A vertex after the perspective divide and viewport: fixed-point screen
+/// position, depth and 1/w.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Projected {
+    pub fx: i64,
+    pub fy: i64,
+    pub z: f32,
+    pub inv_w: f32,
+}
+
+/// Projects one clip position (w > 0, inside the guard band); `None` when
+/// the perspective divide is not finite.
+#[inline(always)]
+pub(crate) fn project(p: ClipPoint, viewport: &Mat4<Ndc, Screen>) -> Option<Projected> {
+    let ndc = p.perspective_divide()?;
+    let s: Point3<Screen> = *viewport * ndc;
+    Some(Projected {
+        fx: round_to_i64(s.x() * ONE as f32),
+        fy: round_to_i64(s.y() * ONE as f32),
+        z: s.z(),
+        inv_w: 1.0 / p.w(),
+    })
+}
+
 /// Sets up the clipped triangle `p` (clip positions, all with w > 0 and
 /// inside the guard band) with vertex references `verts`.
 #[inline]
 pub(crate) fn setup(
     p: [ClipPoint; 3],
-    mut verts: [u32; 3],
+    verts: [u32; 3],
     viewport: &Mat4<Ndc, Screen>,
+    size: (u32, u32),
+    cull: CullMode,
+    front_face: FrontFace,
+) -> Result<TriSetup, Rejected> {
+    let mut q = [None; 3];
+    for i in 0..3 {
+        q[i] = Some(project(p[i], viewport).ok_or(Rejected::Degenerate)?);
+    }
+    setup_projected(q, verts, size, cull, front_face)
+}
+
+/// Sets up a triangle from its projected vertices (`None`: the divide
+/// failed, a degenerate triangle).
+#[inline]
+pub(crate) fn setup_projected(
+    q: [Option<Projected>; 3],
+    mut verts: [u32; 3],
     (width, height): (u32, u32),
     cull: CullMode,
     front_face: FrontFace,
@@ -85,12 +122,11 @@ pub(crate) fn setup(
     let mut z = [0f32; 3];
     let mut inv_w = [0f32; 3];
     for i in 0..3 {
-        let ndc = p[i].perspective_divide().ok_or(Rejected::Degenerate)?;
-        let s: Point3<Screen> = *viewport * ndc;
-        fx[i] = round_to_i64(s.x() * ONE as f32);
-        fy[i] = round_to_i64(s.y() * ONE as f32);
-        z[i] = s.z();
-        inv_w[i] = 1.0 / p[i].w();
+        let q = q[i].ok_or(Rejected::Degenerate)?;
+        fx[i] = q.fx;
+        fy[i] = q.fy;
+        z[i] = q.z;
+        inv_w[i] = q.inv_w;
     }
     // Twice the signed area in screen space (+y down): negative for
     // triangles counter-clockwise in NDC (+y up).
