@@ -50,13 +50,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     if x0 > x1 || y0 > y1 {
         return;
     }
-    // Per-triangle constants of the interpolation: the varyings'
-    // differences to vertex 0 (what `barycentric` computes per call).
-    let interp = Interp {
-        v0: *v[0],
-        d1: v[1].diff(*v[0]),
-        d2: v[2].diff(*v[0]),
-    };
+    // Per-triangle constants of the interpolation, computed at the first
+    // covered pixel (many small triangles cover none).
+    let mut interp: Option<Interp<V>> = None;
     let step = [t.a[0] * ONE, t.a[1] * ONE, t.a[2] * ONE];
     let sx = x0 as i64 * ONE + HALF;
     let width = (x1 - x0 + 1) as i64;
@@ -68,7 +64,8 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             let mut e = e;
             for x in x0..=x1 {
                 if (e[0] + t.bias[0]) | (e[1] + t.bias[1]) | (e[2] + t.bias[2]) >= 0 {
-                    shade_pixel(t, &interp, tile, state, fs, enc, counts, x, y, e);
+                    let interp = interp.get_or_insert_with(|| Interp::new(v));
+                    shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
                 }
                 e[0] += step[0];
                 e[1] += step[1];
@@ -105,8 +102,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             e[1] + k0 * step[1],
             e[2] + k0 * step[2],
         ];
+        let interp = interp.get_or_insert_with(|| Interp::new(v));
         for x in x0 + k0 as u32..=x0 + k1 as u32 {
-            shade_pixel(t, &interp, tile, state, fs, enc, counts, x, y, e);
+            shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
@@ -126,6 +124,16 @@ struct Interp<V: Affine> {
 }
 
 impl<V: Affine> Interp<V> {
+    /// The differences `barycentric` computes per call.
+    #[inline(always)]
+    fn new(v: [&V; 3]) -> Self {
+        Self {
+            v0: *v[0],
+            d1: v[1].diff(*v[0]),
+            d2: v[2].diff(*v[0]),
+        }
+    }
+
     /// `barycentric(v0, v1, v2, u, w)`, with the differences precomputed
     /// (the same operations on the same values: bit-identical).
     #[inline(always)]
