@@ -415,6 +415,15 @@ pub(crate) fn check_indices(
             per_primitive,
         });
     }
+    // A branch-free scan first (it vectorizes); the position only on error.
+    let limit = u32::try_from(vertex_count).unwrap_or(u32::MAX);
+    let all_in_range = vertex_count > u32::MAX as usize
+        || indices
+            .chunks(4096)
+            .all(|c| c.iter().fold(true, |ok, &i| ok & (i < limit)));
+    if all_in_range {
+        return Ok(());
+    }
     match indices.iter().position(|&i| i as usize >= vertex_count) {
         Some(position) => Err(DrawError::IndexOutOfRange {
             position,

@@ -53,17 +53,18 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     // Per-triangle constants of the interpolation, computed at the first
     // covered pixel (many small triangles cover none).
     let mut interp: Option<Interp<V>> = None;
-    let step = [t.a[0] * ONE, t.a[1] * ONE, t.a[2] * ONE];
+    let ed = t.edges();
+    let step = [ed.a[0] * ONE, ed.a[1] * ONE, ed.a[2] * ONE];
     let sx = x0 as i64 * ONE + HALF;
     let width = (x1 - x0 + 1) as i64;
     for y in y0..=y1 {
         let sy = y as i64 * ONE + HALF;
-        let e: [i64; 3] = core::array::from_fn(|i| t.a[i] * sx + t.b[i] * sy + t.c[i]);
+        let e: [i64; 3] = core::array::from_fn(|i| ed.a[i] * sx + ed.b[i] * sy + ed.c[i]);
         if width <= NARROW {
             // Few pixels: test each.
             let mut e = e;
             for x in x0..=x1 {
-                if (e[0] + t.bias[0]) | (e[1] + t.bias[1]) | (e[2] + t.bias[2]) >= 0 {
+                if (e[0] + ed.bias[0]) | (e[1] + ed.bias[1]) | (e[2] + ed.bias[2]) >= 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
                     shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
                 }
@@ -78,7 +79,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         // e[i] + bias[i] + k · step[i] ≥ 0.
         let (mut k0, mut k1) = (0i64, width - 1);
         for i in 0..3 {
-            let f = e[i] + t.bias[i];
+            let f = e[i] + ed.bias[i];
             let s = step[i];
             if s > 0 {
                 if f < 0 {

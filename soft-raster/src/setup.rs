@@ -34,15 +34,14 @@ pub(crate) fn round_to_i64(x: f32) -> i64 {
         .saturating_sub(i64::from(frac <= -0.5))
 }
 
-/// A triangle ready for rasterization.
+/// A triangle ready for rasterization, kept small (it is written once and
+/// read once per tile it touches): the edge functions are derived from the
+/// snapped vertices where the triangle is rasterized, see [`Edges`].
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriSetup {
-    /// Edge i (opposite vertex i): `E(X, Y) = a·X + b·Y + c` in fixed point;
-    /// inside when `E + bias ≥ 0`.
-    pub a: [i64; 3],
-    pub b: [i64; 3],
-    pub c: [i64; 3],
-    pub bias: [i64; 3],
+    /// Fixed-point screen positions, in positive orientation.
+    pub fx: [i32; 3],
+    pub fy: [i32; 3],
     /// Inclusive pixel bounding box, clamped to the target.
     pub min_x: u32,
     pub min_y: u32,
@@ -58,6 +57,42 @@ pub(crate) struct TriSetup {
     pub front_facing: bool,
 }
 
+/// The edge functions of a [`TriSetup`]. Edge i (opposite vertex i):
+/// `E(X, Y) = a·X + b·Y + c` in fixed point; inside when `E + bias ≥ 0`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Edges {
+    pub a: [i64; 3],
+    pub b: [i64; 3],
+    pub c: [i64; 3],
+    pub bias: [i64; 3],
+}
+
+impl TriSetup {
+    #[inline(always)]
+    pub(crate) fn edges(&self) -> Edges {
+        let fx = self.fx.map(i64::from);
+        let fy = self.fy.map(i64::from);
+        let mut a = [0i64; 3];
+        let mut b = [0i64; 3];
+        let mut c = [0i64; 3];
+        let mut bias = [0i64; 3];
+        for i in 0..3 {
+            // Edge i runs from vertex i+1 to vertex i+2.
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let (dx, dy) = (fx[k] - fx[j], fy[k] - fy[j]);
+            a[i] = -dy;
+            b[i] = dx;
+            c[i] = dy * fx[j] - dx * fy[j];
+            // Top-left rule (+y down, positive orientation): left edges go
+            // up, top edges are horizontal going right. Others exclude
+            // their pixels.
+            let top_left = dy < 0 || (dy == 0 && dx > 0);
+            bias[i] = if top_left { 0 } else { -1 };
+        }
+        Edges { a, b, c, bias }
+    }
+}
+
 /// Why setup produced no triangle.
 pub(crate) enum Rejected {
     Facing,
@@ -69,8 +104,9 @@ pub(crate) enum Rejected {
 /// position, depth and 1/w.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Projected {
-    pub fx: i64,
-    pub fy: i64,
+    /// Within the guard band |coordinate| < 2^29 (see [`MAX_SCREEN`]).
+    pub fx: i32,
+    pub fy: i32,
     pub z: f32,
     pub inv_w: f32,
 }
@@ -82,8 +118,8 @@ pub(crate) fn project(p: ClipPoint, viewport: &Mat4<Ndc, Screen>) -> Option<Proj
     let ndc = p.perspective_divide()?;
     let s: Point3<Screen> = *viewport * ndc;
     Some(Projected {
-        fx: round_to_i64(s.x() * ONE as f32),
-        fy: round_to_i64(s.y() * ONE as f32),
+        fx: round_to_i64(s.x() * ONE as f32) as i32,
+        fy: round_to_i64(s.y() * ONE as f32) as i32,
         z: s.z(),
         inv_w: 1.0 / p.w(),
     })
@@ -123,8 +159,8 @@ pub(crate) fn setup_projected(
     let mut inv_w = [0f32; 3];
     for i in 0..3 {
         let q = q[i].ok_or(Rejected::Degenerate)?;
-        fx[i] = q.fx;
-        fy[i] = q.fy;
+        fx[i] = i64::from(q.fx);
+        fy[i] = i64::from(q.fy);
         z[i] = q.z;
         inv_w[i] = q.inv_w;
     }
@@ -168,27 +204,10 @@ pub(crate) fn setup_projected(
         return Err(Rejected::Outside);
     }
 
-    let mut a = [0i64; 3];
-    let mut b = [0i64; 3];
-    let mut c = [0i64; 3];
-    let mut bias = [0i64; 3];
-    for i in 0..3 {
-        // Edge i runs from vertex i+1 to vertex i+2.
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let (dx, dy) = (fx[k] - fx[j], fy[k] - fy[j]);
-        a[i] = -dy;
-        b[i] = dx;
-        c[i] = dy * fx[j] - dx * fy[j];
-        // Top-left rule (+y down, positive orientation): left edges go up,
-        // top edges are horizontal going right. Others exclude their pixels.
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        bias[i] = if top_left { 0 } else { -1 };
-    }
     Ok(TriSetup {
-        a,
-        b,
-        c,
-        bias,
+        // Within the guard band |coordinate| < 2^29 (see `MAX_SCREEN`).
+        fx: fx.map(|v| v as i32),
+        fy: fy.map(|v| v as i32),
         min_x: px0 as u32,
         min_y: py0 as u32,
         max_x: px1 as u32,
