@@ -22,23 +22,30 @@ const START_LEN: usize = (1.0f32.to_bits() >> START_SHIFT) as usize + 1;
 /// `START[b]` is the code of the smallest non-negative f32 whose bits
 /// shifted right by [`START_SHIFT`] are `b` (the number of thresholds at or
 /// below it). Codes are monotonic in the bits of non-negative floats, so
-/// the code of any value in bucket `b` is at least `START[b]`, and at most a
-/// couple more (buckets are narrower than the threshold spacing but for a
-/// few near zero).
+/// the code of any value in bucket `b` is `START[b]` or `START[b] + 1`:
+/// buckets are narrower than the spacing of the thresholds (checked when
+/// the table is built).
 static START: LazyLock<Box<[u8]>> = LazyLock::new(|| {
+    let count = |v: f32| THRESHOLDS.partition_point(|&t| t <= v);
     (0..START_LEN)
         .map(|b| {
             let lowest = f32::from_bits((b as u32) << START_SHIFT);
-            THRESHOLDS.partition_point(|&t| t <= lowest) as u8
+            let highest = f32::from_bits((((b as u32) + 1) << START_SHIFT) - 1);
+            assert!(count(highest) <= count(lowest) + 1, "bucket {b}");
+            count(lowest) as u8
         })
         .collect()
 });
+
+/// The thresholds followed by +∞, so that a code of 255 can be looked up.
+static PADDED: LazyLock<[f32; 256]> =
+    LazyLock::new(|| core::array::from_fn(|k| THRESHOLDS.get(k).copied().unwrap_or(f32::INFINITY)));
 
 /// The two tables, fetched once (each [`LazyLock`] access is an atomic
 /// load).
 #[derive(Clone, Copy)]
 pub(crate) struct Srgb8Encoder {
-    thresholds: &'static [f32; 255],
+    thresholds: &'static [f32; 256],
     start: &'static [u8],
 }
 
@@ -46,14 +53,15 @@ impl Srgb8Encoder {
     #[inline]
     pub(crate) fn get() -> Self {
         Self {
-            thresholds: &THRESHOLDS,
+            thresholds: &PADDED,
             start: &START,
         }
     }
 
-    /// [`encode_srgb8`]: a table lookup on the float's bits, then a step up
-    /// past any threshold the bucket's start lies below: the same count of
-    /// thresholds `≤ linear` as the binary search, so the same code.
+    /// [`encode_srgb8`]: a table lookup on the float's bits, then one
+    /// branch-free step past the next threshold if the value reaches it:
+    /// the same count of thresholds `≤ linear` as the binary search, so the
+    /// same code.
     #[inline(always)]
     pub(crate) fn encode(self, linear: f32) -> u8 {
         if linear.is_nan() || linear <= 0.0 {
@@ -64,11 +72,8 @@ impl Srgb8Encoder {
             // ≥ 1.0, above every threshold (the last is below 1).
             return 255;
         }
-        let mut code = self.start[bucket] as usize;
-        while code < 255 && self.thresholds[code] <= linear {
-            code += 1;
-        }
-        code as u8
+        let code = self.start[bucket];
+        code + u8::from(self.thresholds[code as usize] <= linear)
     }
 }
 
