@@ -75,13 +75,16 @@ fn grid(angle: f32) -> Scene {
     lit_scene(camera(3.0, w, h), mesh, Mat4::rotate_x(degs(angle)))
 }
 
+/// A named scene builder.
+type SceneFn = Box<dyn Fn() -> Scene>;
+
 fn main() {
     let mut args = std::env::args().skip(1);
     let frames: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(15);
     let filters: Vec<String> = args.collect();
     let t = 0.87 * (0.5 * FOV_DEG).to_radians().tan();
     let d = (1.0 + 1.0 / (t * t)).sqrt();
-    let scenes: Vec<(&str, Box<dyn Fn() -> Scene>)> = vec![
+    let scenes: Vec<(&str, SceneFn)> = vec![
         ("classic/4", Box::new(|| sphere(4, 4, 3.0, 640, 480))),
         ("classic/64", Box::new(|| sphere(64, 64, 3.0, 640, 480))),
         (

@@ -263,7 +263,7 @@ fn random_draw(seed: u64, state: PipelineState, format: ColorFormat) -> u64 {
         let mut raster = Rasterizer::with_threads(threads).unwrap();
         let frag = |f: &soft_raster::Fragment<typed_math::Color<typed_math::LinearRgba>>| {
             // Discard a pattern, to exercise the discard path.
-            if (f.position.x() as u32 + f.position.y() as u32) % 7 == 0 {
+            if (f.position.x() as u32 + f.position.y() as u32).is_multiple_of(7) {
                 None
             } else {
                 Some(f.varyings)
