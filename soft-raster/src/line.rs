@@ -14,7 +14,7 @@
 use typed_math::{Affine, ClipPoint, Color, LinearRgba, Point2, Point3, Screen, lerp};
 
 use crate::clip::ClipVertex;
-use crate::merge::{merge_linear, merge_srgb8};
+use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
 use crate::raster::Fragment;
 use crate::setup::{MAX_SCREEN, ONE, guard_band};
 use crate::state::{Interpolation, PipelineState};
@@ -178,7 +178,7 @@ fn shade<V, FS>(
         target.depth[i] = depth;
     }
     match &mut target.color {
-        ColorTiles::Srgb8(px) => merge_srgb8(state.blend, color, &mut px[i]),
+        ColorTiles::Srgb8(px) => merge_srgb8(Srgb8Encoder::get(), state.blend, color, &mut px[i]),
         ColorTiles::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
     }
     stats.fragments_written += 1;

@@ -21,15 +21,27 @@ pub(crate) fn guard_band(width: u32, height: u32) -> f32 {
     2.0 * MAX_SCREEN / width.max(height) as f32 - 1.0
 }
 
-/// A triangle ready for rasterization.
+/// `x.round() as i64` (half away from zero) for finite `x` below 2^62 in
+/// magnitude (setup sees below 2^29; beyond, it saturates), without the
+/// `roundf` library call that baseline x86-64 compiles `round` to. `x - trunc(x)` is exact in f32, so comparing it
+/// with ±0.5 decides the rounding exactly as `round` does.
+#[inline(always)]
+pub(crate) fn round_to_i64(x: f32) -> i64 {
+    let t = x as i64;
+    let frac = x - t as f32;
+    // Branch-free: the fraction is unpredictable.
+    t.saturating_add(i64::from(frac >= 0.5))
+        .saturating_sub(i64::from(frac <= -0.5))
+}
+
+/// A triangle ready for rasterization, kept small (it is written once and
+/// read once per tile it touches): the edge functions are derived from the
+/// snapped vertices where the triangle is rasterized, see [`Edges`].
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriSetup {
-    /// Edge i (opposite vertex i): `E(X, Y) = a·X + b·Y + c` in fixed point;
-    /// inside when `E + bias ≥ 0`.
-    pub a: [i64; 3],
-    pub b: [i64; 3],
-    pub c: [i64; 3],
-    pub bias: [i64; 3],
+    /// Fixed-point screen positions, in positive orientation.
+    pub fx: [i32; 3],
+    pub fy: [i32; 3],
     /// Inclusive pixel bounding box, clamped to the target.
     pub min_x: u32,
     pub min_y: u32,
@@ -45,6 +57,42 @@ pub(crate) struct TriSetup {
     pub front_facing: bool,
 }
 
+/// The edge functions of a [`TriSetup`]. Edge i (opposite vertex i):
+/// `E(X, Y) = a·X + b·Y + c` in fixed point; inside when `E + bias ≥ 0`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Edges {
+    pub a: [i64; 3],
+    pub b: [i64; 3],
+    pub c: [i64; 3],
+    pub bias: [i64; 3],
+}
+
+impl TriSetup {
+    #[inline(always)]
+    pub(crate) fn edges(&self) -> Edges {
+        let fx = self.fx.map(i64::from);
+        let fy = self.fy.map(i64::from);
+        let mut a = [0i64; 3];
+        let mut b = [0i64; 3];
+        let mut c = [0i64; 3];
+        let mut bias = [0i64; 3];
+        for i in 0..3 {
+            // Edge i runs from vertex i+1 to vertex i+2.
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let (dx, dy) = (fx[k] - fx[j], fy[k] - fy[j]);
+            a[i] = -dy;
+            b[i] = dx;
+            c[i] = dy * fx[j] - dx * fy[j];
+            // Top-left rule (+y down, positive orientation): left edges go
+            // up, top edges are horizontal going right. Others exclude
+            // their pixels.
+            let top_left = dy < 0 || (dy == 0 && dx > 0);
+            bias[i] = if top_left { 0 } else { -1 };
+        }
+        Edges { a, b, c, bias }
+    }
+}
+
 /// Why setup produced no triangle.
 pub(crate) enum Rejected {
     Facing,
@@ -52,13 +100,55 @@ pub(crate) enum Rejected {
     Outside,
 }
 
+/// A vertex after the perspective divide and viewport: fixed-point screen
+/// position, depth and 1/w.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Projected {
+    /// Within the guard band |coordinate| < 2^29 (see [`MAX_SCREEN`]).
+    pub fx: i32,
+    pub fy: i32,
+    pub z: f32,
+    pub inv_w: f32,
+}
+
+/// Projects one clip position (w > 0, inside the guard band); `None` when
+/// the perspective divide is not finite.
+#[inline(always)]
+pub(crate) fn project(p: ClipPoint, viewport: &Mat4<Ndc, Screen>) -> Option<Projected> {
+    let ndc = p.perspective_divide()?;
+    let s: Point3<Screen> = *viewport * ndc;
+    Some(Projected {
+        fx: round_to_i64(s.x() * ONE as f32) as i32,
+        fy: round_to_i64(s.y() * ONE as f32) as i32,
+        z: s.z(),
+        inv_w: 1.0 / p.w(),
+    })
+}
+
 /// Sets up the clipped triangle `p` (clip positions, all with w > 0 and
 /// inside the guard band) with vertex references `verts`.
 #[inline]
 pub(crate) fn setup(
     p: [ClipPoint; 3],
-    mut verts: [u32; 3],
+    verts: [u32; 3],
     viewport: &Mat4<Ndc, Screen>,
+    size: (u32, u32),
+    cull: CullMode,
+    front_face: FrontFace,
+) -> Result<TriSetup, Rejected> {
+    let mut q = [None; 3];
+    for i in 0..3 {
+        q[i] = Some(project(p[i], viewport).ok_or(Rejected::Degenerate)?);
+    }
+    setup_projected(q, verts, size, cull, front_face)
+}
+
+/// Sets up a triangle from its projected vertices (`None`: the divide
+/// failed, a degenerate triangle).
+#[inline]
+pub(crate) fn setup_projected(
+    q: [Option<Projected>; 3],
+    mut verts: [u32; 3],
     (width, height): (u32, u32),
     cull: CullMode,
     front_face: FrontFace,
@@ -68,12 +158,11 @@ pub(crate) fn setup(
     let mut z = [0f32; 3];
     let mut inv_w = [0f32; 3];
     for i in 0..3 {
-        let ndc = p[i].perspective_divide().ok_or(Rejected::Degenerate)?;
-        let s: Point3<Screen> = *viewport * ndc;
-        fx[i] = (s.x() * ONE as f32).round() as i64;
-        fy[i] = (s.y() * ONE as f32).round() as i64;
-        z[i] = s.z();
-        inv_w[i] = 1.0 / p[i].w();
+        let q = q[i].ok_or(Rejected::Degenerate)?;
+        fx[i] = i64::from(q.fx);
+        fy[i] = i64::from(q.fy);
+        z[i] = q.z;
+        inv_w[i] = q.inv_w;
     }
     // Twice the signed area in screen space (+y down): negative for
     // triangles counter-clockwise in NDC (+y up).
@@ -115,27 +204,10 @@ pub(crate) fn setup(
         return Err(Rejected::Outside);
     }
 
-    let mut a = [0i64; 3];
-    let mut b = [0i64; 3];
-    let mut c = [0i64; 3];
-    let mut bias = [0i64; 3];
-    for i in 0..3 {
-        // Edge i runs from vertex i+1 to vertex i+2.
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let (dx, dy) = (fx[k] - fx[j], fy[k] - fy[j]);
-        a[i] = -dy;
-        b[i] = dx;
-        c[i] = dy * fx[j] - dx * fy[j];
-        // Top-left rule (+y down, positive orientation): left edges go up,
-        // top edges are horizontal going right. Others exclude their pixels.
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        bias[i] = if top_left { 0 } else { -1 };
-    }
     Ok(TriSetup {
-        a,
-        b,
-        c,
-        bias,
+        // Within the guard band |coordinate| < 2^29 (see `MAX_SCREEN`).
+        fx: fx.map(|v| v as i32),
+        fy: fy.map(|v| v as i32),
         min_x: px0 as u32,
         min_y: py0 as u32,
         max_x: px1 as u32,
@@ -146,4 +218,41 @@ pub(crate) fn setup(
         verts,
         front_facing,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_to_i64;
+
+    #[test]
+    fn rounding_matches_round() {
+        let check = |x: f32| assert_eq!(round_to_i64(x), x.round() as i64, "at {x:e}");
+        for i in -4096..=4096 {
+            let x = i as f32 / 8.0;
+            check(x);
+            check(f32::from_bits(x.to_bits() + 1));
+            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
+        }
+        // Around 2^23 and 2^24, where f32 spacing reaches 1 and 2, and the
+        // largest values setup sees.
+        for base in [8_388_608.0f32, 16_777_216.0, 268_435_456.0] {
+            for d in -8..=8 {
+                let x = base + d as f32;
+                check(x);
+                check(-x);
+                check(f32::from_bits(x.to_bits() + 1));
+                check(f32::from_bits(x.to_bits() - 1));
+            }
+        }
+        let mut v = 0x1234_5678u32;
+        for _ in 0..100_000 {
+            v ^= v << 13;
+            v ^= v >> 17;
+            v ^= v << 5;
+            let x = f32::from_bits(v);
+            if x.is_finite() && x.abs() < 1e18 {
+                check(x);
+            }
+        }
+    }
 }
