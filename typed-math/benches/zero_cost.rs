@@ -105,15 +105,16 @@ fn project_typed(
     }
 }
 
-/// Glam: the same arithmetic, including the finiteness check that
-/// `ClipPoint::perspective_divide` performs (`xyz / w`, then `is_finite`),
+/// Glam: the same arithmetic, including the checks that
+/// `ClipPoint::perspective_divide` performs (`xyz / w`, then `w > 0` and
+/// `is_finite`),
 /// so that both variants reject the same points and do the same work.
 #[inline(never)]
 fn project_glam(mvp: &glam::Mat4, viewport: &glam::Mat4, src: &[GVec3], dst: &mut [GVec3]) {
     for (out, &p) in dst.iter_mut().zip(src) {
         let clip = *mvp * p.extend(1.0);
         let ndc = clip.truncate() / clip.w;
-        *out = if ndc.is_finite() {
+        *out = if clip.w > 0.0 && ndc.is_finite() {
             viewport.transform_point3(ndc)
         } else {
             CULLED

@@ -5,7 +5,8 @@ use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 use crate::math;
 
-/// A plane angle. Stored in radians; built and read in any unit.
+/// A plane angle. Stored in radians; built and read in any unit. Not `Pod`:
+/// a cast from bytes would be a bare-`f32` angle without a unit.
 ///
 /// ```
 /// use typed_math::{degs, turns, Angle};
@@ -16,7 +17,7 @@ use crate::math;
 /// assert!((degs(270.0).wrap_signed().as_degs() + 90.0).abs() < 1e-4);
 /// ```
 #[repr(transparent)]
-#[derive(Clone, Copy, PartialEq, PartialOrd, Default, bytemuck::Pod, bytemuck::Zeroable)]
+#[derive(Clone, Copy, PartialEq, PartialOrd, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Angle(f32);
 

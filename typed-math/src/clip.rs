@@ -100,19 +100,22 @@ impl ClipPoint {
         let v = self.0;
         v.w > 0.0 && v.x.abs() <= v.w && v.y.abs() <= v.w && v.z >= 0.0 && v.z <= v.w
     }
-    /// Divides by w to reach normalized device coordinates. `None` when
-    /// `w` is zero or the result is not finite: clip against `w > 0` first.
+    /// Divides by w to reach normalized device coordinates. `None` unless
+    /// `w > 0` and the result is finite: a point with `w ≤ 0` is on or
+    /// behind the camera plane, where the divide would mirror it (clip
+    /// against `w > 0` first).
     ///
     /// ```
     /// use typed_math::{ClipPoint, Point3};
     /// let c = ClipPoint::new(1.0, -2.0, 1.0, 2.0);
     /// assert_eq!(c.perspective_divide(), Some(Point3::new(0.5, -1.0, 0.5)));
     /// assert_eq!(ClipPoint::new(1.0, 1.0, 1.0, 0.0).perspective_divide(), None);
+    /// assert_eq!(ClipPoint::new(1.0, 1.0, 1.0, -1.0).perspective_divide(), None);
     /// ```
     #[inline]
     pub fn perspective_divide(self) -> Option<Point3<Ndc>> {
         let p = self.0.truncate() / self.0.w;
-        p.is_finite().then(|| Point3::from_glam(p))
+        (self.0.w > 0.0 && p.is_finite()).then(|| Point3::from_glam(p))
     }
 }
 crate::impl_affine_for_linear!(ClipPoint);

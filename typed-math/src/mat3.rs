@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 
 use crate::transform::impl_tagged_matrix;
-use crate::{Angle, Dir3, NormalMatrix, Transform, Vec3};
+use crate::{AffineFrame, Angle, Dir3, NormalMatrix, Transform, Vec3};
 
 /// A linear map taking vectors in frame `S` to vectors in frame `D`:
 /// rotations, scales, shears. Points need an affine [`Mat4`](crate::Mat4).
@@ -20,9 +20,6 @@ pub struct Mat3<S, D>(
 );
 
 impl_tagged_matrix!(Mat3, glam::Mat3);
-
-/// Smallest |determinant| treated as invertible.
-pub(crate) const MIN_DETERMINANT: f32 = 1e-30;
 
 impl<S, D> Mat3<S, D> {
     /// Rotation about the x axis (counter-clockwise looking down the axis).
@@ -78,11 +75,9 @@ impl<S, D> Mat3<S, D> {
     /// The inverse map `D → S`, or `None` if the matrix is singular or not
     /// finite.
     #[inline]
-    // `!(|det| >= min)` also rejects a NaN determinant.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat3<D, S>> {
         let det = self.0.determinant();
-        if !det.is_finite() || det.abs() < MIN_DETERMINANT {
+        if !det.is_finite() || det == 0.0 {
             return None;
         }
         let inv = self.0.inverse();
@@ -93,6 +88,7 @@ impl<S, D> Mat3<S, D> {
     #[inline]
     pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>>
     where
+        S: crate::AffineFrame,
         D: crate::AffineFrame,
     {
         self.try_inverse()
@@ -100,7 +96,7 @@ impl<S, D> Mat3<S, D> {
     }
 }
 
-impl<S, D> Transform<Vec3<S>> for Mat3<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Vec3<S>> for Mat3<S, D> {
     type Output = Vec3<D>;
     #[inline(always)]
     fn transform(&self, v: Vec3<S>) -> Vec3<D> {
@@ -109,7 +105,7 @@ impl<S, D> Transform<Vec3<S>> for Mat3<S, D> {
 }
 
 /// Composition, glam-style: `b * a` applies `a` first.
-impl<R, S, D> Transform<Mat3<R, S>> for Mat3<S, D> {
+impl<R, S: AffineFrame, D> Transform<Mat3<R, S>> for Mat3<S, D> {
     type Output = Mat3<R, D>;
     #[inline(always)]
     fn transform(&self, first: Mat3<R, S>) -> Mat3<R, D> {

@@ -2,7 +2,6 @@
 
 use core::marker::PhantomData;
 
-use crate::mat3::MIN_DETERMINANT;
 use crate::transform::impl_tagged_matrix;
 use crate::{
     AffineFrame, Angle, Clip, ClipPoint, Dir3, Mat3, Ndc, NormalMatrix, Point3, Screen, Transform,
@@ -95,7 +94,10 @@ impl<S, D> Mat4<S, D> {
     }
     /// The linear (upper-left 3×3) part.
     #[inline]
-    pub fn linear(&self) -> Mat3<S, D> {
+    pub fn linear(&self) -> Mat3<S, D>
+    where
+        D: AffineFrame,
+    {
         Mat3::from_glam(glam::Mat3::from_mat4(self.0))
     }
     /// Follows `self` with a translation by `v` in the destination frame.
@@ -145,11 +147,9 @@ impl<S, D> Mat4<S, D> {
     /// assert!(Mat4::<Model, World>::scale(1.0, 0.0, 1.0).try_inverse().is_none());
     /// ```
     #[inline]
-    // `!(|det| >= min)` also rejects a NaN determinant.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
         let det = self.0.determinant();
-        if !det.is_finite() || det.abs() < MIN_DETERMINANT {
+        if !det.is_finite() || det == 0.0 {
             return None;
         }
         let inv = self.0.inverse();
@@ -160,6 +160,7 @@ impl<S, D> Mat4<S, D> {
     #[inline]
     pub fn normal_matrix(&self) -> Option<NormalMatrix<S, D>>
     where
+        S: crate::AffineFrame,
         D: crate::AffineFrame,
     {
         self.linear().normal_matrix()
@@ -225,6 +226,30 @@ impl Mat4<View, Clip> {
     }
 }
 
+impl<S: AffineFrame> Mat4<S, Clip> {
+    /// The point of frame `S` that this projection maps to `ndc` (depth
+    /// included): the inverse projection followed by the divide, for picking
+    /// and for rays through pixels. `None` if the projection is singular or
+    /// the point is at infinity. Inverts the matrix on every call.
+    ///
+    /// ```
+    /// use typed_math::{degs, Mat4, Point3, View};
+    /// let proj = Mat4::perspective(degs(60.0), 1.5, 0.1, 100.0).unwrap();
+    /// let p = Point3::<View>::new(0.3, -0.2, -2.0);
+    /// let ndc = (proj * p).perspective_divide().unwrap();
+    /// assert!(proj.unproject(ndc).unwrap().abs_diff_eq(p, 1e-4));
+    /// ```
+    pub fn unproject(&self, ndc: Point3<Ndc>) -> Option<Point3<S>> {
+        let det = self.0.determinant();
+        if !det.is_finite() || det == 0.0 {
+            return None;
+        }
+        let h = self.0.inverse() * ndc.0.extend(1.0);
+        let p = h.truncate() / h.w;
+        (h.w != 0.0 && p.is_finite()).then(|| Point3::from_glam(p))
+    }
+}
+
 impl Mat4<Ndc, Screen> {
     /// The viewport transform of a `width × height` framebuffer:
     /// `x = (ndc.x + 1) / 2 · width`, `y = (1 − ndc.y) / 2 · height`,
@@ -254,7 +279,7 @@ impl Mat4<Ndc, Screen> {
     }
 }
 
-impl<S, D: AffineFrame> Transform<Point3<S>> for Mat4<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Point3<S>> for Mat4<S, D> {
     type Output = Point3<D>;
     #[inline(always)]
     fn transform(&self, p: Point3<S>) -> Point3<D> {
@@ -262,7 +287,7 @@ impl<S, D: AffineFrame> Transform<Point3<S>> for Mat4<S, D> {
     }
 }
 
-impl<S, D: AffineFrame> Transform<Vec3<S>> for Mat4<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Vec3<S>> for Mat4<S, D> {
     type Output = Vec3<D>;
     #[inline(always)]
     fn transform(&self, v: Vec3<S>) -> Vec3<D> {
@@ -270,7 +295,7 @@ impl<S, D: AffineFrame> Transform<Vec3<S>> for Mat4<S, D> {
     }
 }
 
-impl<S> Transform<Point3<S>> for Mat4<S, Clip> {
+impl<S: AffineFrame> Transform<Point3<S>> for Mat4<S, Clip> {
     type Output = ClipPoint;
     #[inline(always)]
     fn transform(&self, p: Point3<S>) -> ClipPoint {
@@ -279,7 +304,7 @@ impl<S> Transform<Point3<S>> for Mat4<S, Clip> {
 }
 
 /// Composition, glam-style: `b * a` applies `a` first.
-impl<R, S, D> Transform<Mat4<R, S>> for Mat4<S, D> {
+impl<R, S: AffineFrame, D> Transform<Mat4<R, S>> for Mat4<S, D> {
     type Output = Mat4<R, D>;
     #[inline(always)]
     fn transform(&self, first: Mat4<R, S>) -> Mat4<R, D> {

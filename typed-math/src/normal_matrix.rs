@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 
 use crate::transform::impl_tagged_matrix;
-use crate::{Normal3, Transform};
+use crate::{AffineFrame, Normal3, Transform};
 
 /// Carries surface normals from frame `S` to frame `D`.
 ///
@@ -28,7 +28,7 @@ pub struct NormalMatrix<S, D>(
 
 impl_tagged_matrix!(NormalMatrix, glam::Mat3);
 
-impl<S, D> Transform<Normal3<S>> for NormalMatrix<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Normal3<S>> for NormalMatrix<S, D> {
     type Output = Normal3<D>;
     #[inline(always)]
     fn transform(&self, n: Normal3<S>) -> Normal3<D> {
@@ -37,7 +37,7 @@ impl<S, D> Transform<Normal3<S>> for NormalMatrix<S, D> {
 }
 
 /// Composition, glam-style: `b * a` applies `a` first.
-impl<R, S, D> Transform<NormalMatrix<R, S>> for NormalMatrix<S, D> {
+impl<R, S: AffineFrame, D> Transform<NormalMatrix<R, S>> for NormalMatrix<S, D> {
     type Output = NormalMatrix<R, D>;
     #[inline(always)]
     fn transform(&self, first: NormalMatrix<R, S>) -> NormalMatrix<R, D> {

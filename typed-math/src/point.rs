@@ -29,6 +29,12 @@ impl_tagged_value!(Point3, glam::Vec3, mint::Point3<f32>);
 impl_components!(Point2, glam::Vec2, new, x, y);
 impl_components!(Point3, glam::Vec3, new, x, y, z);
 
+mod sealed {
+    /// Keeps the point-operator traits closed: only this crate decides what
+    /// may be added to, subtracted from or multiplied with a point.
+    pub trait Sealed {}
+}
+
 /// Implemented by what may be added to (or subtracted from) the point type
 /// `P`: only the vector of the same dimension and frame.
 #[diagnostic::on_unimplemented(
@@ -38,7 +44,7 @@ impl_components!(Point3, glam::Vec3, new, x, y, z);
             or add a vector (`p + v`); to average points use `lerp` or `barycentric`",
     note = "values of different frames never mix: transform one into the other's frame first"
 )]
-pub trait PointOffset<P>: Copy {
+pub trait PointOffset<P>: Copy + sealed::Sealed {
     #[doc(hidden)]
     fn add_to(self, p: P) -> P;
     #[doc(hidden)]
@@ -58,7 +64,7 @@ pub trait PointOffset<P>: Copy {
             (`origin + (p - origin) * s`), or apply a scale transform (`Mat4::scale`)",
     note = "to average points use `lerp`, `barycentric` or `affine_combination`"
 )]
-pub trait ScalePoint<P> {}
+pub trait ScalePoint<P>: sealed::Sealed {}
 
 macro_rules! point_ops {
     ($point:ident, $vec:ident) => {
@@ -162,7 +168,7 @@ macro_rules! point_ops {
     label = "only a point or a vector of the same frame can be subtracted here",
     note = "values of different frames never mix: transform one into the other's frame first"
 )]
-pub trait PointSub<P>: Copy {
+pub trait PointSub<P>: Copy + sealed::Sealed {
     /// `Vec` for point − point, the point type for point − vector.
     type Output;
     #[doc(hidden)]
@@ -171,6 +177,12 @@ pub trait PointSub<P>: Copy {
 
 point_ops!(Point2, Vec2);
 point_ops!(Point3, Vec3);
+impl<F> sealed::Sealed for Point2<F> {}
+impl<F> sealed::Sealed for Point3<F> {}
+impl<F> sealed::Sealed for Vec2<F> {}
+impl<F> sealed::Sealed for Vec3<F> {}
+// Scalars appear in `ScalePoint` bounds, which are never satisfied.
+impl sealed::Sealed for f32 {}
 
 impl<F> Point2<F> {
     /// The origin of frame `F`.

@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 use core::ops::Mul;
 
-use crate::{Dir3, Mat4, Normal3, Orientation, Point3, Rotation, Transform, Vec3};
+use crate::{AffineFrame, Dir3, Mat4, Normal3, Orientation, Point3, Rotation, Transform, Vec3};
 
 /// A rigid motion from frame `S` to frame `D` (rotation, then translation):
 /// the pose of a camera or of an unscaled object. Cheaper to invert and
@@ -106,7 +106,10 @@ impl<S, D> Rigid<S, D> {
     }
     /// Applies `self`, then `next`.
     #[inline]
-    pub fn then<E>(&self, next: Rigid<D, E>) -> Rigid<S, E> {
+    pub fn then<E>(&self, next: Rigid<D, E>) -> Rigid<S, E>
+    where
+        D: AffineFrame,
+    {
         Rigid {
             rotation: (next.rotation * self.rotation).normalize(),
             translation: next.rotation * self.translation + next.translation,
@@ -115,7 +118,10 @@ impl<S, D> Rigid<S, D> {
     }
     /// Applies `first`, then `self`.
     #[inline]
-    pub fn compose<R>(&self, first: Rigid<R, S>) -> Rigid<R, D> {
+    pub fn compose<R>(&self, first: Rigid<R, S>) -> Rigid<R, D>
+    where
+        S: AffineFrame,
+    {
         first.then(*self)
     }
     /// As a 4×4 affine matrix.
@@ -137,21 +143,21 @@ impl<S, D> Rigid<S, D> {
     }
 }
 
-impl<S, D> Transform<Point3<S>> for Rigid<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Point3<S>> for Rigid<S, D> {
     type Output = Point3<D>;
     #[inline(always)]
     fn transform(&self, p: Point3<S>) -> Point3<D> {
         Point3::from_glam(self.rotation * p.0 + self.translation)
     }
 }
-impl<S, D> Transform<Vec3<S>> for Rigid<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Vec3<S>> for Rigid<S, D> {
     type Output = Vec3<D>;
     #[inline(always)]
     fn transform(&self, v: Vec3<S>) -> Vec3<D> {
         Vec3::from_glam(self.rotation * v.0)
     }
 }
-impl<S, D> Transform<Dir3<S>> for Rigid<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Dir3<S>> for Rigid<S, D> {
     type Output = Dir3<D>;
     #[inline(always)]
     fn transform(&self, d: Dir3<S>) -> Dir3<D> {
@@ -159,14 +165,14 @@ impl<S, D> Transform<Dir3<S>> for Rigid<S, D> {
     }
 }
 /// Rigid motions preserve angles, so normals rotate like vectors.
-impl<S, D> Transform<Normal3<S>> for Rigid<S, D> {
+impl<S: AffineFrame, D: AffineFrame> Transform<Normal3<S>> for Rigid<S, D> {
     type Output = Normal3<D>;
     #[inline(always)]
     fn transform(&self, n: Normal3<S>) -> Normal3<D> {
         Normal3::from_glam(self.rotation * n.0)
     }
 }
-impl<R, S, D> Transform<Rigid<R, S>> for Rigid<S, D> {
+impl<R, S: AffineFrame, D> Transform<Rigid<R, S>> for Rigid<S, D> {
     type Output = Rigid<R, D>;
     #[inline(always)]
     fn transform(&self, first: Rigid<R, S>) -> Rigid<R, D> {

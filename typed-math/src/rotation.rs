@@ -4,7 +4,7 @@
 use core::marker::PhantomData;
 use core::ops::{Add, Mul, Sub};
 
-use crate::{Affine, Angle, Dir3, Linear, Mat4, Normal3, Transform, Vec3};
+use crate::{Affine, AffineFrame, Angle, Dir3, Linear, Mat4, Normal3, Transform, Vec3};
 
 /// Order of Euler-angle rotations, as in glam (`YXZ` = yaw, pitch, roll;
 /// the `…Ex` variants are extrinsic).
@@ -14,8 +14,10 @@ pub use glam::EulerRot as EulerOrder;
 /// stored as a unit quaternion (kept unit, hence not `Pod`).
 ///
 /// Rotations are "linear like vectors": they compose (written `+` through
-/// [`Linear`], **not commutative**), invert, and scale by a fraction
-/// (`r.scale(0.5)` is half the rotation about the same axis).
+/// [`Linear`], **not commutative**), invert, and scale by a fraction along
+/// the shortest arc (`r.scale(0.5)` of a 90° turn is 45° about the same
+/// axis; of a 270° turn it is 45° the other way, since 270° one way is 90°
+/// the other). [`angle`](Rotation::angle) is likewise in [0°, 180°].
 ///
 /// ```
 /// use typed_math::{degs, Dir3, Rotation, Vec3, World};
@@ -41,6 +43,13 @@ pub struct Rotation<F>(pub(crate) glam::Quat, pub(crate) PhantomData<fn() -> F>)
 /// ```
 #[repr(transparent)]
 pub struct Orientation<F>(pub(crate) glam::Quat, pub(crate) PhantomData<fn() -> F>);
+
+/// The rotation angle of a unit quaternion in [0, π], accurate near zero
+/// (`2·atan2(|xyz|, |w|)` rather than an `acos`), either sign of `q`.
+#[inline]
+fn quat_angle(q: glam::Quat) -> f32 {
+    2.0 * crate::math::atan2(q.xyz().length(), q.w.abs())
+}
 
 macro_rules! quat_common {
     ($ty:ident) => {
@@ -91,8 +100,7 @@ macro_rules! quat_common {
             /// quaternion sign counts as the same).
             #[inline]
             pub fn abs_diff_eq(self, other: Self, max_angle: Angle) -> bool {
-                let d = self.0.angle_between(other.0);
-                d <= max_angle.as_rads()
+                quat_angle(self.0 * other.0.conjugate()) <= max_angle.as_rads()
             }
         }
     };
@@ -146,7 +154,7 @@ impl<F> Rotation<F> {
     /// The rotation angle in [0°, 180°].
     #[inline]
     pub fn angle(self) -> Angle {
-        Angle::rads(self.0.angle_between(glam::Quat::IDENTITY))
+        Angle::rads(quat_angle(self.0))
     }
     /// The opposite rotation.
     #[inline(always)]
@@ -184,14 +192,14 @@ impl<F> Linear for Rotation<F> {
     }
 }
 
-impl<F> Transform<Vec3<F>> for Rotation<F> {
+impl<F: AffineFrame> Transform<Vec3<F>> for Rotation<F> {
     type Output = Vec3<F>;
     #[inline(always)]
     fn transform(&self, v: Vec3<F>) -> Vec3<F> {
         Vec3::from_glam(self.0 * v.0)
     }
 }
-impl<F> Transform<Dir3<F>> for Rotation<F> {
+impl<F: AffineFrame> Transform<Dir3<F>> for Rotation<F> {
     type Output = Dir3<F>;
     #[inline(always)]
     fn transform(&self, d: Dir3<F>) -> Dir3<F> {
@@ -199,7 +207,7 @@ impl<F> Transform<Dir3<F>> for Rotation<F> {
     }
 }
 /// Rotations are orthogonal, so normals rotate like vectors.
-impl<F> Transform<Normal3<F>> for Rotation<F> {
+impl<F: AffineFrame> Transform<Normal3<F>> for Rotation<F> {
     type Output = Normal3<F>;
     #[inline(always)]
     fn transform(&self, n: Normal3<F>) -> Normal3<F> {
@@ -258,7 +266,6 @@ impl<F> Orientation<F> {
 impl<F> Add<Rotation<F>> for Orientation<F> {
     type Output = Self;
     // Turning is quaternion multiplication.
-    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn add(self, r: Rotation<F>) -> Self {
@@ -269,7 +276,6 @@ impl<F> Add<Rotation<F>> for Orientation<F> {
 impl<F> Sub for Orientation<F> {
     type Output = Rotation<F>;
     // The difference of orientations is a quaternion quotient.
-    #[allow(clippy::suspicious_arithmetic_impl)]
     #[inline(always)]
     #[allow(clippy::suspicious_arithmetic_impl)] // quaternion product = composition
     fn sub(self, other: Self) -> Rotation<F> {

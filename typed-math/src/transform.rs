@@ -112,12 +112,18 @@ macro_rules! impl_tagged_matrix {
             /// Applies `self`, then `next`: the frames must chain
             /// (`S → D` then `D → E` gives `S → E`).
             #[inline(always)]
-            pub fn then<E>(self, next: $ty<D, E>) -> $ty<S, E> {
+            pub fn then<E>(self, next: $ty<D, E>) -> $ty<S, E>
+            where
+                D: $crate::AffineFrame,
+            {
                 $ty(next.0 * self.0, core::marker::PhantomData)
             }
             /// Applies `first`, then `self`: `self ∘ first`.
             #[inline(always)]
-            pub fn compose<R>(self, first: $ty<R, S>) -> $ty<R, D> {
+            pub fn compose<R>(self, first: $ty<R, S>) -> $ty<R, D>
+            where
+                S: $crate::AffineFrame,
+            {
                 $ty(self.0 * first.0, core::marker::PhantomData)
             }
             /// True if no element is NaN or infinite.

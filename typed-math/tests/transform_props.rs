@@ -365,3 +365,32 @@ fn point_matrix_would_tilt_normals() {
     let n2 = squash.normal_matrix().unwrap() * n.to_normal();
     assert!(n2.dot(squash * t).abs() < 1e-6);
 }
+
+#[test]
+fn rotation_angles_are_accurate_near_zero_and_unproject_inverts_projection() {
+    use typed_math::{Dir3, Rotation, World, degs};
+    for deg in [1e-3f32, 0.01, 0.1, 1.0, 90.0, 179.0] {
+        let r = Rotation::<World>::about(Dir3::Z, degs(deg));
+        let got = r.angle().as_degs();
+        assert!(
+            (got - deg).abs() <= 1e-3 * deg.max(1.0),
+            "{deg}° reported as {got}°"
+        );
+        assert!(!r.abs_diff_eq(Rotation::IDENTITY, degs(deg * 0.5)));
+        assert!(r.abs_diff_eq(Rotation::IDENTITY, degs(deg * 1.01)));
+    }
+    // A projection cannot be inverted into something that skips the divide,
+    // but unproject recovers view-space points exactly enough.
+    let proj = typed_math::Mat4::perspective(degs(50.0), 1.3, 0.1, 100.0).unwrap();
+    for p in [
+        typed_math::Point3::<typed_math::View>::new(0.0, 0.0, -0.2),
+        typed_math::Point3::new(3.0, -1.0, -40.0),
+    ] {
+        let ndc = (proj * p).perspective_divide().unwrap();
+        let back = proj.unproject(ndc).unwrap();
+        assert!(
+            back.abs_diff_eq(p, 1e-3 * p.to_vec().length()),
+            "{p:?} -> {back:?}"
+        );
+    }
+}
