@@ -68,11 +68,11 @@ impl Resources {
                 wgpu::util::TextureDataOrder::LayerMajor,
                 image.as_bytes(),
             );
-            let filter = match texture.filter {
+            let filter = match texture.filter() {
                 FilterMode::Nearest => wgpu::FilterMode::Nearest,
                 FilterMode::Bilinear => wgpu::FilterMode::Linear,
             };
-            let address = match texture.address {
+            let address = match texture.address() {
                 AddressMode::Repeat => wgpu::AddressMode::Repeat,
                 AddressMode::ClampToEdge => wgpu::AddressMode::ClampToEdge,
             };

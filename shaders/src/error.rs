@@ -171,6 +171,20 @@ pub enum SceneError {
         /// Height in pixels.
         height: u32,
     },
+    /// The camera's viewport is larger than any backend supports.
+    ViewportTooLarge {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+        /// The largest side, [`MAX_IMAGE_SIDE`](crate::image::MAX_IMAGE_SIDE).
+        max: u32,
+    },
+    /// The ambient light or the clear colour is NaN, infinite or negative.
+    InvalidColor {
+        /// Which colour (`"ambient"` or `"clear_color"`).
+        what: &'static str,
+    },
     /// The camera's view or projection is degenerate (e.g. eye at target,
     /// near ≥ far, fov outside (0°, 180°)).
     InvalidCamera(String),
@@ -211,6 +225,15 @@ impl fmt::Display for SceneError {
                     f,
                     "camera viewport is {width}×{height}: both sides must be at least 1 pixel"
                 )
+            }
+            Self::ViewportTooLarge { width, height, max } => {
+                write!(
+                    f,
+                    "camera viewport is {width}×{height}: sides may be at most {max} pixels"
+                )
+            }
+            Self::InvalidColor { what } => {
+                write!(f, "the scene's {what} is NaN, infinite or negative")
             }
             Self::InvalidCamera(msg) => write!(f, "invalid camera: {msg}"),
             Self::TooManyLights { count, max } => {

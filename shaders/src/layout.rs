@@ -15,13 +15,16 @@ use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Normal3, NormalMatrix, Poin
 /// A Rust type with a known WGSL spelling and an identical memory layout
 /// when placed at a correctly aligned offset.
 pub trait WgslType: bytemuck::Pod {
+    /// The vertex attribute format of this type, if it can be one.
+    const VERTEX_FORMAT: Option<VertexFormat> = None;
     /// The WGSL type, e.g. `vec4<f32>`.
     fn wgsl_type() -> String;
 }
 
 macro_rules! wgsl_scalar_types {
-    ($($ty:ty => $wgsl:literal),* $(,)?) => {$(
+    ($($ty:ty => $wgsl:literal $(as $format:ident)?),* $(,)?) => {$(
         impl WgslType for $ty {
+            $(const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::$format);)?
             fn wgsl_type() -> String {
                 $wgsl.to_owned()
             }
@@ -33,30 +36,34 @@ wgsl_scalar_types! {
     f32 => "f32",
     u32 => "u32",
     i32 => "i32",
-    glam::Vec2 => "vec2<f32>",
-    glam::Vec3 => "vec3<f32>",
-    glam::Vec4 => "vec4<f32>",
+    glam::Vec2 => "vec2<f32>" as Float32x2,
+    glam::Vec3 => "vec3<f32>" as Float32x3,
+    glam::Vec4 => "vec4<f32>" as Float32x4,
     glam::Mat4 => "mat4x4<f32>",
-    Color<LinearRgb> => "vec3<f32>",
-    Color<LinearRgba> => "vec4<f32>",
+    Color<LinearRgb> => "vec3<f32>" as Float32x3,
+    Color<LinearRgba> => "vec4<f32>" as Float32x4,
 }
 
 impl<F: 'static> WgslType for Point2<F> {
+    const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x2);
     fn wgsl_type() -> String {
         "vec2<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Point3<F> {
+    const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Vec3<F> {
+    const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Normal3<F> {
+    const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
@@ -143,6 +150,8 @@ pub struct WgslMember {
     pub offset: usize,
     /// Vertex attribute location, for vertex-input structs.
     pub location: Option<u32>,
+    /// The field's vertex attribute format, if its type has one.
+    pub vertex_format: Option<VertexFormat>,
 }
 
 /// A Rust struct mirrored by a generated WGSL struct declaration.
@@ -179,11 +188,39 @@ macro_rules! wgsl_struct {
 /// Declares a vertex-input struct shared with WGSL: like
 /// [`wgsl_struct!`](crate::wgsl_struct), with `@location(i)` attributes
 /// numbered in field order, and a [`VertexLayout`] for the GPU pipeline.
+///
+/// ```
+/// use shaders::layout::{VertexLayout, WgslStruct};
+/// shaders::wgsl_vertex! {
+///     /// A textured 2D vertex.
+///     pub struct Vertex2d { pub position: glam::Vec2, pub uv: glam::Vec2 }
+/// }
+/// assert!(Vertex2d::declaration().contains("@location(1) uv: vec2<f32>,"));
+/// assert_eq!(Vertex2d::attributes().len(), 2);
+/// ```
+///
+/// A field that cannot be a vertex attribute is a compile error:
+///
+/// ```compile_fail
+/// shaders::wgsl_vertex! {
+///     /// Not a vertex: a `u32` has no float vertex format here.
+///     pub struct Bad { pub position: glam::Vec3, pub id: u32 }
+/// }
+/// ```
 #[macro_export]
 macro_rules! wgsl_vertex {
-    ($(#[$meta:meta])* pub struct $name:ident $body:tt) => {
-        $crate::__wgsl_struct!(true, $(#[$meta])* pub struct $name $body);
+    ($(#[$meta:meta])* pub struct $name:ident {
+        $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
+    }) => {
+        $crate::__wgsl_struct!(true, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
         impl $crate::layout::VertexLayout for $name {}
+        // Every field must be a vertex attribute type: checked at compile time.
+        const _: () = {$(
+            assert!(
+                <$ty as $crate::layout::WgslType>::VERTEX_FORMAT.is_some(),
+                concat!("vertex field `", stringify!($field), "` has no vertex attribute format")
+            );
+        )*};
     };
 }
 
@@ -213,6 +250,7 @@ macro_rules! __wgsl_struct {
                     wgsl_type: <$ty as $crate::layout::WgslType>::wgsl_type(),
                     offset: core::mem::offset_of!($name, $field),
                     location: None,
+                    vertex_format: <$ty as $crate::layout::WgslType>::VERTEX_FORMAT,
                 }),*];
                 if $numbered {
                     for (location, m) in members.iter_mut().enumerate() {
@@ -257,15 +295,14 @@ pub trait VertexLayout: WgslStruct {
     fn attributes() -> Vec<VertexAttribute> {
         Self::members()
             .into_iter()
-            .map(|m| VertexAttribute {
-                location: m.location.expect("vertex structs number every field"),
-                format: match m.wgsl_type.as_str() {
-                    "vec2<f32>" => VertexFormat::Float32x2,
-                    "vec3<f32>" => VertexFormat::Float32x3,
-                    "vec4<f32>" => VertexFormat::Float32x4,
-                    other => unreachable!("vertex attribute type {other} is not supported"),
-                },
-                offset: m.offset as u64,
+            // `wgsl_vertex!` numbers every field and checks at compile time
+            // that each has a format, so nothing is filtered out.
+            .filter_map(|m| {
+                Some(VertexAttribute {
+                    location: m.location?,
+                    format: m.vertex_format?,
+                    offset: m.offset as u64,
+                })
             })
             .collect()
     }

@@ -10,6 +10,7 @@
 
 pub mod backend;
 pub mod error;
+mod id;
 pub mod image;
 pub mod layout;
 pub mod mesh;

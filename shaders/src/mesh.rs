@@ -3,8 +3,6 @@
 pub mod generate;
 mod obj;
 
-use std::sync::atomic::{AtomicU64, Ordering};
-
 use typed_math::{Color, LinearRgba, Model, Normal3, Point2, Point3};
 
 use crate::Uv;
@@ -21,14 +19,14 @@ pub struct MeshId(u64);
 
 impl MeshId {
     fn next() -> Self {
-        static NEXT: AtomicU64 = AtomicU64::new(1);
-        Self(NEXT.fetch_add(1, Ordering::Relaxed))
+        Self(crate::id::next_id())
     }
 }
 
 /// An indexed triangle mesh in model space. Always valid: every index is in
-/// range, every attribute has one entry per vertex, every position is
-/// finite, and triangles wind counter-clockwise seen from outside.
+/// range, every attribute has one entry per vertex, every value is finite.
+/// Triangles are expected to wind counter-clockwise seen from outside (the
+/// generators and the bunny do; the winding itself is not checked).
 #[derive(Debug)]
 pub struct Mesh {
     id: MeshId,
@@ -194,11 +192,14 @@ impl Mesh {
 
 /// Smooth vertex normals: the area-weighted sum of the normals of the faces
 /// around each vertex, normalized. A vertex on no face, or only on
-/// degenerate faces, gets +y.
+/// degenerate faces, gets +y. Triangles with an index past `positions` are
+/// ignored ([`Mesh::new`] rejects them before this is called).
 pub fn smooth_normals(positions: &[Point3<Model>], triangles: &[[u32; 3]]) -> Vec<Normal3<Model>> {
     let mut sums = vec![Normal3::<Model>::new(0.0, 0.0, 0.0); positions.len()];
     for &[a, b, c] in triangles {
-        let [pa, pb, pc] = [a, b, c].map(|i| positions[i as usize]);
+        let [Some(&pa), Some(&pb), Some(&pc)] = [a, b, c].map(|i| positions.get(i as usize)) else {
+            continue;
+        };
         // |(b − a) × (c − a)| is twice the area: larger faces weigh more.
         let face = (pb - pa).cross(pc - pa).to_normal();
         for i in [a, b, c] {

@@ -55,7 +55,9 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// A perspective camera at `eye` looking at `target`, +y up.
+    /// A perspective camera at `eye` looking at `target`, +y up, with the
+    /// near plane at 0.1 and the far plane at 100 (change them with
+    /// [`with_depth_range`](Camera::with_depth_range)).
     ///
     /// ```
     /// use shaders::Camera;
@@ -119,6 +121,14 @@ impl Camera {
                 height: self.height,
             });
         }
+        let max = crate::image::MAX_IMAGE_SIDE;
+        if self.width > max || self.height > max {
+            return Err(SceneError::ViewportTooLarge {
+                width: self.width,
+                height: self.height,
+                max,
+            });
+        }
         let aspect = self.aspect();
         match self.projection {
             Projection::Perspective { fov_y, near, far } => Mat4::perspective(fov_y, aspect, near, far)
@@ -144,6 +154,19 @@ impl Camera {
             return Err(SceneError::InvalidCamera(
                 "view transform is not finite".into(),
             ));
+        }
+        // `position` must be where `view` puts the eye (it drives specular).
+        let eye = self
+            .view
+            .try_inverse()
+            .map(|inv| inv * Point3::<View>::ORIGIN)
+            .ok_or_else(|| SceneError::InvalidCamera("view transform is singular".into()))?;
+        let tolerance = 1e-3 * (1.0 + self.position.to_vec().length());
+        if !(eye.distance(self.position) <= tolerance) {
+            return Err(SceneError::InvalidCamera(format!(
+                "position {:?} is not where the view transform puts the eye ({eye:?})",
+                self.position
+            )));
         }
         Ok(self.view.then(self.view_to_clip()?))
     }
@@ -396,6 +419,15 @@ impl Scene {
     /// Checks everything a backend relies on.
     pub fn validate(&self) -> Result<(), SceneError> {
         self.camera.world_to_clip()?;
+        let ok = |c: &[f32]| c.iter().all(|v| v.is_finite() && *v >= 0.0);
+        if !ok(&self.ambient.to_array()) {
+            return Err(SceneError::InvalidColor { what: "ambient" });
+        }
+        if !ok(&self.clear_color.to_array()) {
+            return Err(SceneError::InvalidColor {
+                what: "clear_color",
+            });
+        }
         if self.lights.len() > MAX_LIGHTS {
             return Err(SceneError::TooManyLights {
                 count: self.lights.len(),

@@ -1,8 +1,6 @@
 //! Textures with sampler settings, and the CPU sampler that matches a GPU
 //! sampler on an `Rgba8UnormSrgb` texture.
 
-use std::sync::atomic::{AtomicU64, Ordering};
-
 use typed_math::{Color, LinearRgba, Point2};
 
 use crate::Uv;
@@ -35,8 +33,7 @@ pub struct TextureId(u64);
 
 impl TextureId {
     fn next() -> Self {
-        static NEXT: AtomicU64 = AtomicU64::new(1);
-        Self(NEXT.fetch_add(1, Ordering::Relaxed))
+        Self(crate::id::next_id())
     }
 }
 
@@ -58,10 +55,8 @@ pub struct Texture {
     id: TextureId,
     image: Image,
     linear: Vec<glam::Vec4>,
-    /// Filtering.
-    pub filter: FilterMode,
-    /// Addressing outside [0, 1].
-    pub address: AddressMode,
+    filter: FilterMode,
+    address: AddressMode,
 }
 
 impl Clone for Texture {
@@ -96,6 +91,22 @@ impl Texture {
     /// Identity of the texture's contents.
     pub fn id(&self) -> TextureId {
         self.id
+    }
+    /// Filtering.
+    pub fn filter(&self) -> FilterMode {
+        self.filter
+    }
+    /// Addressing outside [0, 1].
+    pub fn address(&self) -> AddressMode {
+        self.address
+    }
+    /// The same texels with other sampler settings. The result has a new
+    /// [`TextureId`]: backends cache the sampler with the texture.
+    pub fn with_sampler(mut self, filter: FilterMode, address: AddressMode) -> Self {
+        self.filter = filter;
+        self.address = address;
+        self.id = TextureId::next();
+        self
     }
     /// The encoded texels.
     pub fn image(&self) -> &Image {

@@ -954,3 +954,43 @@ fn invalid_materials_are_rejected() {
         assert!(err.to_string().contains("instance 0"), "{err}");
     }
 }
+
+#[test]
+fn oversized_viewports_bad_scene_colours_and_a_stray_camera_position_are_rejected() {
+    use shaders::{Camera, Scene, SceneError};
+    use typed_math::{Point3, degs, linear_rgb, linear_rgba};
+    let camera =
+        Camera::look_at(Point3::new(0.0, 0.0, 3.0), Point3::ORIGIN, degs(45.0), 8, 8).unwrap();
+    let mut big = camera;
+    big.width = shaders::image::MAX_IMAGE_SIDE + 1;
+    assert!(matches!(
+        Scene::new(big).validate(),
+        Err(SceneError::ViewportTooLarge { .. })
+    ));
+
+    let mut scene = Scene::new(camera);
+    scene.ambient = linear_rgb(f32::NAN, 0.0, 0.0);
+    assert_eq!(
+        scene.validate(),
+        Err(SceneError::InvalidColor { what: "ambient" })
+    );
+    let mut scene = Scene::new(camera);
+    scene.clear_color = linear_rgba(0.0, f32::INFINITY, 0.0, 1.0);
+    let err = scene.validate().unwrap_err();
+    assert_eq!(
+        err,
+        SceneError::InvalidColor {
+            what: "clear_color"
+        }
+    );
+    assert!(err.to_string().contains("clear_color"), "{err}");
+
+    // Specular highlights use `position`: it must agree with `view`.
+    let mut stray = camera;
+    stray.position = Point3::new(5.0, 0.0, 3.0);
+    let err = Scene::new(stray).validate().unwrap_err();
+    assert!(
+        matches!(&err, SceneError::InvalidCamera(m) if m.contains("position")),
+        "{err}"
+    );
+}

@@ -474,7 +474,10 @@ fn texture_id_changes_on_clone_and_is_unique() {
     let copy = tex.clone();
     assert_ne!(copy.id(), tex.id());
     assert_eq!(copy.image(), tex.image());
-    assert_eq!((copy.filter, copy.address), (tex.filter, tex.address));
+    assert_eq!(
+        (copy.filter(), copy.address()),
+        (tex.filter(), tex.address())
+    );
     // Same contents, same samples.
     assert_eq!(copy.sample(uv(0.3, 0.8)), tex.sample(uv(0.3, 0.8)));
     let (other, _) = quad(FilterMode::Nearest, AddressMode::ClampToEdge);
@@ -487,14 +490,15 @@ fn texture_id_changes_on_clone_and_is_unique() {
 }
 
 #[test]
-fn sampler_settings_are_public_and_take_effect() {
-    let (mut tex, px) = quad(FilterMode::Nearest, AddressMode::ClampToEdge);
+fn sampler_settings_take_effect_and_change_the_id() {
+    let (tex, px) = quad(FilterMode::Nearest, AddressMode::ClampToEdge);
     let id = tex.id();
     assert_eq!(tex.image().pixels(), &px);
     assert_eq!(tex.sample(uv(0.5, 0.5)), linear(px[3]));
-    tex.filter = FilterMode::Bilinear;
+    let tex = tex.with_sampler(FilterMode::Bilinear, AddressMode::ClampToEdge);
     assert_ne!(tex.sample(uv(0.5, 0.5)), linear(px[3]));
-    assert_eq!(tex.id(), id, "sampler settings are not contents");
+    assert_eq!(tex.filter(), FilterMode::Bilinear);
+    assert_ne!(tex.id(), id, "GPU caches key the sampler by the id");
     assert_eq!(FilterMode::default(), FilterMode::Bilinear);
     assert_eq!(AddressMode::default(), AddressMode::Repeat);
 }

@@ -126,8 +126,9 @@ pub fn vertex(instance: &InstanceUniforms, v: &Vertex) -> (ClipPoint, Varyings) 
 /// The fragment stage of `shading` (WGSL `fs_main` of that model): the
 /// linear colour of a fragment at framebuffer depth `depth`.
 ///
-/// `texture` is used by [`Shading::Textured`] only; without one, textured
-/// shading samples opaque white.
+/// `texture` is used by [`Shading::Textured`] only; without one (which
+/// [`Scene::validate`](crate::Scene::validate) rejects before any backend
+/// runs) the CPU samples opaque white.
 #[inline]
 pub fn fragment(
     shading: Shading,
