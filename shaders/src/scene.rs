@@ -162,7 +162,8 @@ impl Camera {
             .map(|inv| inv * Point3::<View>::ORIGIN)
             .ok_or_else(|| SceneError::InvalidCamera("view transform is singular".into()))?;
         let tolerance = 1e-3 * (1.0 + self.position.to_vec().length());
-        if !(eye.distance(self.position) <= tolerance) {
+        let gap = eye.distance(self.position);
+        if gap.is_nan() || gap > tolerance {
             return Err(SceneError::InvalidCamera(format!(
                 "position {:?} is not where the view transform puts the eye ({eye:?})",
                 self.position
