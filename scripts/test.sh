@@ -12,9 +12,10 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
 
-step "system packages (mesa-vulkan-drivers, xvfb, x11-apps)"
+step "system packages (mesa-vulkan-drivers, xvfb, x11-apps, libxkbcommon-x11-0)"
 missing=()
-for pkg in mesa-vulkan-drivers xvfb x11-apps xauth; do
+# libxkbcommon-x11-0: winit loads it to open the viewer's X11 window.
+for pkg in mesa-vulkan-drivers xvfb x11-apps libxkbcommon-x11-0; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -23,9 +24,9 @@ if [ ${#missing[@]} -gt 0 ]; then
     elif command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
         apt-get update -qq
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
-    elif command -v sudo >/dev/null 2>&1; then
-        sudo apt-get update -qq
-        sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+        sudo -n apt-get update -qq
+        sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
     else
         echo "cannot install ${missing[*]}: install them, or set TYPED3D_SKIP_GPU_TESTS=1" >&2
         exit 1

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use shaders::{
     AddressMode, Blend, Camera, FilterMode, Image, Instance, Light, Material, Mesh, RenderError,
-    Scene, Shading, Texture, generate, load_obj,
+    Scene, Shading, Texture, generate, parse_obj,
 };
 use typed_math::{
     Color, Dir3, Mat4, Model, Point2, Point3, Srgba8, Vec3, World, degs, linear_rgb, linear_rgba,
@@ -26,11 +26,8 @@ pub const SCENES: [&str; 9] = [
 
 /// The Stanford bunny shipped with the project.
 pub fn bunny() -> Result<Mesh, RenderError> {
-    load_obj(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shaders/assets/bunny.obj"
-    ))
-    .map_err(|e| RenderError::Backend {
+    // Embedded, so that the programs work wherever the binary is copied.
+    parse_obj(include_str!("../../shaders/assets/bunny.obj")).map_err(|e| RenderError::Backend {
         backend: "scene",
         message: e.to_string(),
     })
@@ -50,7 +47,7 @@ pub fn checker(
     a: Color<Srgba8>,
     b: Color<Srgba8>,
 ) -> Result<Image, RenderError> {
-    let cell = (size / cells).max(1);
+    let cell = (size / cells.max(1)).max(1);
     let pixels = (0..size * size)
         .map(|i| {
             let (x, y) = (i % size, i / size);

@@ -1,5 +1,7 @@
 //! [`shaders::Backend`] on wgpu.
 
+use std::collections::HashSet;
+
 use shaders::{Backend, Image, InstanceUniforms, Scene, Shading};
 
 use crate::context::GpuContext;
@@ -83,7 +85,21 @@ impl GpuBackend {
         view: &wgpu::TextureView,
         format: wgpu::TextureFormat,
     ) -> Result<wgpu::SubmissionIndex, GpuError> {
-        self.render_inner(scene, Some(view), format, false)
+        let result = self.render_inner(scene, Some(view), format, false);
+        if result.is_err() {
+            self.forget_gpu_state();
+        }
+        result
+    }
+
+    /// After an error, drops every cached GPU object (targets, pipelines,
+    /// uploads) so that an object left invalid cannot fail later frames;
+    /// the next frame recreates what it needs.
+    fn forget_gpu_state(&mut self) {
+        self.offscreen = None;
+        self.instance_buffer = None;
+        self.resources = Resources::default();
+        self.pipelines.forget();
     }
 
     fn render_inner(
@@ -125,14 +141,17 @@ impl GpuBackend {
             let view = view.unwrap_or(&offscreen.color_view);
 
             // Upload what is new; drop what the scene no longer uses.
-            let mesh_ids: Vec<_> = scene.instances.iter().map(|i| i.mesh.id()).collect();
-            let texture_ids: Vec<_> = scene
+            let mesh_ids: HashSet<_> = scene.instances.iter().map(|i| i.mesh.id()).collect();
+            let texture_ids: HashSet<_> = scene
                 .instances
                 .iter()
                 .filter_map(|i| i.material.texture.as_ref().map(|t| t.id()))
                 .collect();
             resources.retain(&mesh_ids, &texture_ids);
-            for inst in &scene.instances {
+            // Meshes without triangles draw nothing (and wgpu rejects empty
+            // buffers), so they are neither uploaded nor drawn.
+            let drawn = |inst: &&shaders::Instance| !inst.mesh.indices().is_empty();
+            for inst in scene.instances.iter().filter(drawn) {
                 resources.mesh(&ctx.device, &inst.mesh);
                 if let (Shading::Textured, Some(tex)) =
                     (inst.material.shading, &inst.material.texture)
@@ -219,6 +238,9 @@ impl GpuBackend {
                 });
                 pass.set_bind_group(0, &*frame_group, &[]);
                 for (i, inst) in scene.instances.iter().enumerate() {
+                    if !drawn(&inst) {
+                        continue;
+                    }
                     let m = &inst.material;
                     pass.set_pipeline(pipelines.get(&ctx.device, m.shading, m.blend, format));
                     pass.set_bind_group(1, instance_group, &[(i as u64 * stride) as u32]);
@@ -247,10 +269,17 @@ impl Backend for GpuBackend {
     }
 
     fn render(&mut self, scene: &Scene) -> Result<Image, GpuError> {
-        let submission = self.render_inner(scene, None, COLOR_FORMAT, true)?;
-        self.offscreen
-            .as_ref()
-            .expect("rendered above")
-            .read(&self.ctx, submission)
+        let result = self
+            .render_inner(scene, None, COLOR_FORMAT, true)
+            .and_then(|submission| {
+                self.offscreen
+                    .as_ref()
+                    .expect("rendered above")
+                    .read(&self.ctx, submission)
+            });
+        if result.is_err() {
+            self.forget_gpu_state();
+        }
+        result
     }
 }

@@ -106,11 +106,14 @@ impl Offscreen {
         slice.map_async(wgpu::MapMode::Read, move |result| {
             let _ = tx.send(result);
         });
-        ctx.wait(submission)?;
-        rx.recv_timeout(crate::context::GPU_TIMEOUT)
-            .map_err(|e| GpuError::Readback(format!("map callback never ran: {e}")))?
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
-        let bytes = {
+        // Waiting for the submission runs the map callback.
+        let mapped = ctx.wait(submission).and_then(|()| match rx.try_recv() {
+            Ok(result) => result.map_err(|e| GpuError::Readback(e.to_string())),
+            Err(e) => Err(GpuError::Readback(format!(
+                "the buffer was not mapped after the frame finished: {e}"
+            ))),
+        });
+        let bytes = mapped.and_then(|()| {
             let view = slice
                 .get_mapped_range()
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
@@ -120,9 +123,10 @@ impl Offscreen {
             for r in view.chunks_exact(padded) {
                 bytes.extend_from_slice(&r[..row]);
             }
-            bytes
-        };
+            Ok(bytes)
+        });
+        // Unmapped on every path, so that the next frame can copy into it.
         self.readback.unmap();
-        Ok(Image::from_rgba8(self.width, self.height, &bytes)?)
+        Ok(Image::from_rgba8(self.width, self.height, &bytes?)?)
     }
 }

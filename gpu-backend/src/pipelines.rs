@@ -131,6 +131,12 @@ impl Pipelines {
         }
     }
 
+    /// Drops the cached modules and pipelines (after a device error).
+    pub fn forget(&mut self) {
+        self.modules.clear();
+        self.pipelines.clear();
+    }
+
     /// The pipeline for `shading` with `blend` into `format`, created once.
     pub fn get(
         &mut self,

@@ -105,17 +105,27 @@ impl Presenter {
                     ctx.adapter_name()
                 ))
             })?;
+        // Frames must be sRGB-encoded like the images: use an sRGB view of
+        // the surface; formats without an sRGB variant cannot show them.
         let view_format = format.add_srgb_suffix();
+        if !view_format.is_srgb() {
+            return Err(GpuError::Surface(format!(
+                "the surface offers no sRGB-capable format (got {format:?})"
+            )));
+        }
         let present_mode = [wgpu::PresentMode::Fifo, wgpu::PresentMode::Immediate]
             .into_iter()
             .find(|m| caps.present_modes.contains(m))
             .or_else(|| caps.present_modes.first().copied())
             .ok_or_else(|| GpuError::Surface("the surface reports no present mode".into()))?;
-        let alpha_mode = caps
-            .alpha_modes
-            .first()
-            .copied()
-            .unwrap_or(wgpu::CompositeAlphaMode::Auto);
+        // An opaque window: the scene's alpha must not let the desktop through.
+        let alpha_mode = [
+            wgpu::CompositeAlphaMode::Opaque,
+            wgpu::CompositeAlphaMode::Inherit,
+        ]
+        .into_iter()
+        .find(|m| caps.alpha_modes.contains(m))
+        .unwrap_or(wgpu::CompositeAlphaMode::Auto);
         let config = wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
@@ -194,8 +204,9 @@ impl Presenter {
             // rendered before a resize.
             let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
                 label: Some("blit"),
-                mag_filter: wgpu::FilterMode::Linear,
-                min_filter: wgpu::FilterMode::Linear,
+                // The blit is 1:1: sample texel centres exactly.
+                mag_filter: wgpu::FilterMode::Nearest,
+                min_filter: wgpu::FilterMode::Nearest,
                 ..Default::default()
             });
             (layout, pipeline, sampler)

@@ -1,6 +1,6 @@
 //! Meshes and textures uploaded once and kept while scenes use them.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use shaders::{AddressMode, FilterMode, Mesh, MeshId, Texture, TextureId};
 use wgpu::util::DeviceExt;
@@ -105,7 +105,7 @@ impl Resources {
     }
 
     /// Forgets meshes and textures the current scene does not use.
-    pub fn retain(&mut self, meshes: &[MeshId], textures: &[TextureId]) {
+    pub fn retain(&mut self, meshes: &HashSet<MeshId>, textures: &HashSet<TextureId>) {
         self.meshes.retain(|id, _| meshes.contains(id));
         self.textures.retain(|id, _| textures.contains(id));
     }

@@ -73,14 +73,63 @@ fn invalid_scenes_are_errors() {
         ),
         "{err:?}"
     );
-    // Larger than the device's texture limit: refused before reaching wgpu.
+    // Larger than any image: refused by the scene check, before wgpu.
     camera.width = 1 << 20;
     camera.height = 4;
     let err = gpu.render(&Scene::new(camera)).unwrap_err();
-    assert!(matches!(err, GpuError::Image(_)), "{err:?}");
+    assert!(
+        matches!(
+            err,
+            GpuError::Scene(shaders::SceneError::ViewportTooLarge { .. })
+        ),
+        "{err:?}"
+    );
+    // Larger than this device's texture limit (16384 on lavapipe): refused too.
+    let limit = gpu.context().device.limits().max_texture_dimension_2d;
+    if limit < shaders::image::MAX_IMAGE_SIDE {
+        camera.width = limit + 1;
+        let err = gpu.render(&Scene::new(camera)).unwrap_err();
+        assert!(matches!(err, GpuError::Image(_)), "{err:?}");
+    }
     // An empty scene renders the clear colour.
     camera.width = 8;
     let image = gpu.render(&Scene::new(camera)).unwrap();
     let clear = Scene::new(camera).clear_color.to_srgb8();
+    assert!(image.pixels().iter().all(|&p| p == clear));
+}
+
+#[test]
+fn meshes_without_triangles_draw_nothing() {
+    if skip_gpu() {
+        eprintln!("SKIPPED (TYPED3D_SKIP_GPU_TESTS=1)");
+        return;
+    }
+    use shaders::{Instance, Material, Mesh, Shading};
+    use std::sync::Arc;
+    let mut gpu = GpuBackend::new().expect("a Vulkan adapter: apt-get install mesa-vulkan-drivers");
+    let camera = Camera::look_at(
+        Point3::new(0.0, 0.0, 3.0),
+        Point3::ORIGIN,
+        degs(45.0),
+        16,
+        16,
+    )
+    .unwrap();
+    let mut scene = Scene::new(camera);
+    for mesh in [
+        Mesh::new(vec![], vec![]).unwrap(),
+        Mesh::new(vec![Point3::ORIGIN], vec![]).unwrap(),
+    ] {
+        scene.add(Instance {
+            mesh: Arc::new(mesh),
+            transform: typed_math::Mat4::IDENTITY,
+            material: Material::new(
+                Shading::Lambert,
+                typed_math::linear_rgba(1.0, 0.0, 0.0, 1.0),
+            ),
+        });
+    }
+    let image = gpu.render(&scene).expect("empty meshes are not an error");
+    let clear = scene.clear_color.to_srgb8();
     assert!(image.pixels().iter().all(|&p| p == clear));
 }

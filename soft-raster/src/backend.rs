@@ -127,8 +127,9 @@ impl SoftBackend {
         target.clear(scene.clear_color, 1.0);
 
         // Interleave each mesh once; forget meshes no longer in the scene.
-        self.vertices
-            .retain(|id, _| scene.instances.iter().any(|i| i.mesh.id() == *id));
+        let in_scene: std::collections::HashSet<MeshId> =
+            scene.instances.iter().map(|i| i.mesh.id()).collect();
+        self.vertices.retain(|id, _| in_scene.contains(id));
         let mut stats = Stats::default();
         for (instance, uniforms) in scene.instances.iter().zip(&instances) {
             let vertices = self

@@ -94,7 +94,7 @@ fn encode_srgb8_search(linear: f32) -> u8 {
 
 /// Linear alpha → 8-bit unorm, rounded to nearest; clamps, NaN → 0.
 #[inline(always)]
-fn encode_unorm8(a: f32) -> u8 {
+pub(crate) fn encode_unorm8(a: f32) -> u8 {
     if a.is_nan() {
         return 0;
     }

@@ -69,7 +69,7 @@ impl<V> Chunk<V> {
 /// assert!(target.color_at(32, 32).unwrap().a() > 0.99);
 /// ```
 pub struct Rasterizer<V> {
-    pool: Option<rayon::ThreadPool>,
+    pool: Option<std::sync::Arc<rayon::ThreadPool>>,
     shaded: Vec<ClipVertex<V>>,
     /// Per shaded vertex: outcodes and, inside the guard band, the
     /// projection that setup would otherwise redo for every triangle using
@@ -103,7 +103,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
             .build()
             .map_err(|e| DrawError::ThreadPool(e.to_string()))?;
         Ok(Self {
-            pool: Some(pool),
+            pool: Some(std::sync::Arc::new(pool)),
             shaded: Vec::new(),
             projected: Vec::new(),
             chunks: Vec::new(),
@@ -138,7 +138,8 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
     {
         check_indices(indices, vertices.len(), 3)?;
-        match self.pool.take() {
+        // A clone of the handle: a panicking shader cannot lose the pool.
+        match self.pool.clone() {
             Some(pool) => {
                 let result = pool.install(|| {
                     self.draw_inner(
@@ -150,7 +151,6 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                         &fragment_shader,
                     )
                 });
-                self.pool = Some(pool);
                 Ok(result)
             }
             None => Ok(self.draw_inner(

@@ -164,7 +164,8 @@ fn shade_pixel<V, FS>(
     // Screen-space barycentrics from the exact edge values.
     let l1 = e[1] as f32 * t.inv_area;
     let l2 = e[2] as f32 * t.inv_area;
-    let l0 = 1.0 - l1 - l2;
+    // From its own exact edge value, not 1 − l1 − l2: never negative inside.
+    let l0 = e[0] as f32 * t.inv_area;
     let depth = (l0 * t.z[0] + l1 * t.z[1] + l2 * t.z[2]).clamp(0.0, 1.0);
     let i = in_tile(x, y);
     if !state.depth_compare.passes(depth, tile.depth[i]) {

@@ -65,6 +65,18 @@ pub(crate) fn in_tile(x: u32, y: u32) -> usize {
     ((y % TILE) * TILE + (x % TILE)) as usize
 }
 
+/// A linear colour as the sRGB RGBA8 bytes the merge stage writes (the
+/// same encoder, so cleared and drawn pixels round alike).
+fn encode_pixel(c: Color<LinearRgba>) -> [u8; 4] {
+    let enc = crate::merge::Srgb8Encoder::get();
+    [
+        enc.encode(c.r()),
+        enc.encode(c.g()),
+        enc.encode(c.b()),
+        crate::merge::encode_unorm8(c.a()),
+    ]
+}
+
 impl Target {
     /// A target of the given size and format, colour cleared to transparent
     /// black and depth to 1.0. Errors on a zero side or a side above
@@ -114,9 +126,15 @@ impl Target {
 
     /// Fills the colour buffer with `color` (encoded for sRGB targets) and
     /// the depth buffer with `depth`.
+    /// A NaN depth clears to 1.0; others are clamped to [0, 1].
     pub fn clear(&mut self, color: Color<LinearRgba>, depth: f32) {
+        let depth = if depth.is_nan() {
+            1.0
+        } else {
+            depth.clamp(0.0, 1.0)
+        };
         match &mut self.color {
-            ColorTiles::Srgb8(px) => px.fill(color.to_srgb8().to_array()),
+            ColorTiles::Srgb8(px) => px.fill(encode_pixel(color)),
             ColorTiles::Linear(px) => px.fill(color.to_array()),
         }
         self.depth.fill(depth);
@@ -161,9 +179,7 @@ impl Target {
                 let i = self.offset(x, y);
                 let [r, g, b, a] = match &self.color {
                     ColorTiles::Srgb8(px) => px[i],
-                    ColorTiles::Linear(px) => {
-                        Color::<LinearRgba>::from_array(px[i]).to_srgb8().to_array()
-                    }
+                    ColorTiles::Linear(px) => encode_pixel(Color::<LinearRgba>::from_array(px[i])),
                 };
                 pixels.push(Color::<Srgba8>::new(r, g, b, a));
             }

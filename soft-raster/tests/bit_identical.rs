@@ -1,9 +1,10 @@
 //! Bit-exactness guard for optimizations: every scene here is rendered and
 //! its colour and depth buffers hashed; the expected hashes were recorded
-//! with the unoptimized rasterizer (commit `de6aad6` plus the exact-plane
-//! clipping fix of the correctness tests, re-recorded when the two lines of
-//! work were merged). Any change to how a pixel is computed, even one ulp of
-//! depth, changes a hash.
+//! with the unoptimized rasterizer (commit `de6aad6`), then re-recorded for
+//! two deliberate changes: the exact-plane clipping fix, and the third
+//! barycentric taken from its own edge value instead of `1 − l1 − l2`. Any
+//! other change to how a pixel is computed, even one ulp of depth, changes a
+//! hash.
 //!
 //! The hashes depend on IEEE f32 arithmetic only (Rust has no fast-math) and
 //! on `f32::sin_cos` in mesh generation; should a platform's libm round a
@@ -167,11 +168,11 @@ fn scenes() -> Vec<(&'static str, Scene)> {
 
 /// Recorded with the unoptimized rasterizer.
 const EXPECTED: &[(&str, u64)] = &[
-    ("sphere", 0x3ec176e83bfc5c54),
-    ("bunny", 0x24327de95a5ffe4d),
-    ("blend", 0x1c996a4de01abe49),
-    ("tiny", 0x0820583383e6dc81),
-    ("quads", 0x2305c5fbe50a9fe6),
+    ("sphere", 0xb14e5f14db0abeb2),
+    ("bunny", 0x1b2439173b435eec),
+    ("blend", 0xde5fe1b313b87c30),
+    ("tiny", 0xd7d70301aee42c86),
+    ("quads", 0x9106123f6ea4b1b4),
 ];
 
 #[test]
@@ -281,14 +282,14 @@ fn random_draw(seed: u64, state: PipelineState, format: ColorFormat) -> u64 {
 }
 
 const EXPECTED_RANDOM: &[u64] = &[
-    0x74cfcd00f7b986fd,
-    0x93a1684db32b7e8b,
-    0xe974dca48a7fd85b,
-    0x5ee16faac27bade5,
+    0x9a13d180719a14b6,
+    0xa9d3e2df6d683a5c,
+    0xe9f933e7609b3943,
+    0xb45dcdbd218b9abd,
     0xd2819aab8ccb05dc,
     0xa88277d1610c203b,
-    0xf4e375f7dee151b3,
-    0x50390b25744240c7,
+    0x7fb0a58707a2facc,
+    0xf12d1ba68c3ba3e0,
 ];
 
 #[test]

@@ -59,7 +59,7 @@ fn render() -> Image {
 #[test]
 fn bunny_matches_the_golden_image() {
     let image = render();
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+    if std::env::var("UPDATE_GOLDEN").is_ok_and(|v| v == "1") && std::env::var_os("CI").is_none() {
         image.save_png(GOLDEN).unwrap();
         eprintln!("wrote {GOLDEN}");
         return;
