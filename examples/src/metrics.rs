@@ -20,17 +20,20 @@ pub struct Metrics {
     pub psnr: f64,
     /// Share of pixels covered (not the clear colour) in one image only.
     pub coverage_mismatch: f64,
+    /// Share of pixels covered in the first image.
+    pub covered: f64,
 }
 
 impl std::fmt::Display for Metrics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "differing {:.4}% (> {DIFF_THRESHOLD}/255), max diff {}/255, PSNR {:.1} dB, coverage mismatch {:.4}%",
+            "differing {:.4}% (> {DIFF_THRESHOLD}/255), max diff {}/255, PSNR {:.1} dB, coverage mismatch {:.4}%, covered {:.1}%",
             100.0 * self.differing,
             self.max_diff,
             self.psnr,
-            100.0 * self.coverage_mismatch
+            100.0 * self.coverage_mismatch,
+            100.0 * self.covered
         )
     }
 }
@@ -47,7 +50,8 @@ pub fn compare(a: &Image, b: &Image, clear: Color<Srgba8>) -> Option<Metrics> {
         return None;
     }
     let n = a.pixels().len() as f64;
-    let (mut differing, mut max_diff, mut sq, mut coverage) = (0usize, 0u8, 0f64, 0usize);
+    let (mut differing, mut max_diff, mut sq, mut coverage, mut covered) =
+        (0usize, 0u8, 0f64, 0usize, 0usize);
     for (&pa, &pb) in a.pixels().iter().zip(b.pixels()) {
         let d = channel_diff(pa, pb);
         max_diff = max_diff.max(d);
@@ -62,6 +66,9 @@ pub fn compare(a: &Image, b: &Image, clear: Color<Srgba8>) -> Option<Metrics> {
         if (pa == clear) != (pb == clear) {
             coverage += 1;
         }
+        if pa != clear {
+            covered += 1;
+        }
     }
     let mse = sq / (3.0 * n);
     let psnr = if mse == 0.0 {
@@ -74,6 +81,7 @@ pub fn compare(a: &Image, b: &Image, clear: Color<Srgba8>) -> Option<Metrics> {
         max_diff,
         psnr,
         coverage_mismatch: coverage as f64 / n,
+        covered: covered as f64 / n,
     })
 }
 

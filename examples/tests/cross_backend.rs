@@ -1,9 +1,13 @@
 //! The same scenes rendered by soft-raster and by gpu-backend (lavapipe in
 //! CI), compared pixel by pixel.
 //!
-//! Target for every scene: at most 0.1 % of pixels with a channel
-//! difference above 2/255. Per-scene tolerances below are measured, not
-//! guessed; none is loosened to make a test pass.
+//! Tolerances, the same for every scene (measured on lavapipe: every scene
+//! has 0 % of pixels beyond 2/255, a largest difference of 1/255 and no
+//! coverage mismatch): at most 0.1 % of pixels with a channel difference
+//! above 2/255, at most 0.1 % covered by one backend only, and no channel
+//! difference above 4/255 anywhere. Each scene must also cover at least a
+//! minimum share of the image (about half of what it covers), so that two
+//! empty images cannot pass. None of these is loosened to make a test pass.
 //!
 //! These tests need a Vulkan adapter. Without one they fail with
 //! instructions, unless `TYPED3D_SKIP_GPU_TESTS=1` is set, which skips them
@@ -25,6 +29,8 @@ const HEIGHT: u32 = 192;
 const MAX_DIFFERING: f64 = 0.001;
 /// Largest share of pixels allowed to be covered in one image only.
 const MAX_COVERAGE_MISMATCH: f64 = 0.001;
+/// Largest channel difference allowed anywhere, in 8-bit codes.
+const MAX_CHANNEL_DIFF: u8 = 4;
 
 fn gpu() -> Option<&'static Mutex<GpuBackend>> {
     static GPU: OnceLock<Option<Mutex<GpuBackend>>> = OnceLock::new();
@@ -55,7 +61,7 @@ fn out_dir(name: &str) -> PathBuf {
 
 /// Renders `name` on both backends, writes the images when they disagree
 /// too much, and returns the metrics.
-fn check(name: &str) -> Option<Metrics> {
+fn check(name: &str, min_covered: f64) -> Option<Metrics> {
     let gpu = gpu()?;
     let scene = scene(name, WIDTH, HEIGHT)
         .expect("known scene")
@@ -68,7 +74,11 @@ fn check(name: &str) -> Option<Metrics> {
         .expect("GPU render");
     let metrics = compare(&cpu_image, &gpu_image, scene.clear_color.to_srgb8()).expect("same size");
     println!("{name}: {metrics}");
-    if metrics.differing > MAX_DIFFERING || metrics.coverage_mismatch > MAX_COVERAGE_MISMATCH {
+    if metrics.differing > MAX_DIFFERING
+        || metrics.coverage_mismatch > MAX_COVERAGE_MISMATCH
+        || metrics.max_diff > MAX_CHANNEL_DIFF
+        || metrics.covered < min_covered
+    {
         let dir = out_dir(name);
         cpu_image
             .save_png(dir.join("cpu.png"))
@@ -81,7 +91,8 @@ fn check(name: &str) -> Option<Metrics> {
             .save_png(dir.join("diff.png"))
             .expect("write diff.png");
         panic!(
-            "{name}: backends disagree: {metrics}; images in {}",
+            "{name}: backends disagree or draw too little (at least {:.1}% covered expected): {metrics}; images in {}",
+            100.0 * min_covered,
             dir.display()
         );
     }
@@ -89,25 +100,26 @@ fn check(name: &str) -> Option<Metrics> {
 }
 
 macro_rules! scene_tests {
-    ($($name:ident),* $(,)?) => {$(
+    ($($name:ident: $min_covered:expr),* $(,)?) => {$(
         #[test]
         fn $name() {
-            check(stringify!($name));
+            check(stringify!($name), $min_covered);
         }
     )*};
 }
 
+// Scene: minimum share of covered pixels (about half the measured share).
 scene_tests!(
-    hello_triangle,
-    depth_overlap,
-    lit_bunny,
-    textured_quad,
-    spheres_lod,
-    frustum_crossing,
-    alpha_blending,
-    tiny_triangles,
-    nonuniform_scale,
-    showcase,
+    hello_triangle: 0.13,
+    depth_overlap: 0.08,
+    lit_bunny: 0.15,
+    textured_quad: 0.3,
+    spheres_lod: 0.11,
+    frustum_crossing: 0.29,
+    alpha_blending: 0.21,
+    tiny_triangles: 0.03,
+    nonuniform_scale: 0.07,
+    showcase: 0.3,
 );
 
 #[test]
