@@ -35,7 +35,15 @@ struct Killed(Child);
 
 impl Drop for Killed {
     fn drop(&mut self) {
-        let _ = self.0.kill();
+        // SIGTERM first, so that Xvfb removes its lock file and socket;
+        // SIGKILL if it does not exit promptly.
+        let terminated = Command::new("kill")
+            .arg(self.0.id().to_string())
+            .status()
+            .is_ok_and(|s| s.success());
+        if !terminated || self.wait_timeout(Duration::from_secs(2)).is_none() {
+            let _ = self.0.kill();
+        }
         let _ = self.0.wait();
     }
 }
@@ -252,7 +260,15 @@ fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
             }
         }
     }
-    let shot = xwd(display);
+    // Presentation to the X server is asynchronous: retake the screenshot
+    // until it shows the showcase, or a deadline passes (the caller then
+    // reports what is wrong with the last one).
+    let mut shot = xwd(display);
+    let until = Instant::now() + Duration::from_secs(10);
+    while showcase_problem(backend, &shot).is_err() && Instant::now() < until {
+        std::thread::sleep(Duration::from_millis(100));
+        shot = xwd(display);
+    }
     drop(stdin);
     let status = viewer.wait_timeout(EXIT_TIMEOUT);
     assert!(
@@ -265,26 +281,36 @@ fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
 /// Checks that `shot` shows the showcase, not a blank or single-colour
 /// screen.
 fn check_showcase(backend: &str, shot: &Screenshot) {
+    if let Err(problem) = showcase_problem(backend, shot) {
+        panic!("{problem}");
+    }
+}
+
+/// What is wrong with `shot` as a picture of the showcase, if anything.
+fn showcase_problem(backend: &str, shot: &Screenshot) -> Result<(), String> {
     let pixels = shot.rgb.len();
-    assert_eq!(
-        (shot.width, shot.height),
-        (800, 600),
-        "the Xvfb screen size"
-    );
+    if (shot.width, shot.height) != (800, 600) {
+        return Err(format!(
+            "the Xvfb screen is {}×{}, expected 800×600",
+            shot.width, shot.height
+        ));
+    }
     let mut counts = std::collections::HashMap::new();
     for p in &shot.rgb {
         *counts.entry(*p).or_insert(0usize) += 1;
     }
     let most = counts.values().copied().max().unwrap_or(0);
-    assert!(
-        counts.len() >= 1000,
-        "{backend}: only {} distinct colours: the window looks blank",
-        counts.len()
-    );
-    assert!(
-        most * 2 < pixels,
-        "{backend}: one colour covers {most} of {pixels} pixels"
-    );
+    if counts.len() < 1000 {
+        return Err(format!(
+            "{backend}: only {} distinct colours: the window looks blank",
+            counts.len()
+        ));
+    }
+    if most * 2 >= pixels {
+        return Err(format!(
+            "{backend}: one colour covers {most} of {pixels} pixels"
+        ));
+    }
     let count = |f: &dyn Fn(i32, i32, i32) -> bool| {
         shot.rgb
             .iter()
@@ -311,11 +337,13 @@ fn check_showcase(backend: &str, shot: &Screenshot) {
         ),
     ];
     for (what, n) in features {
-        assert!(
-            n >= 300,
-            "{backend}: the {what} is missing from the screenshot ({n} pixels)"
-        );
+        if n < 300 {
+            return Err(format!(
+                "{backend}: the {what} is missing from the screenshot ({n} pixels)"
+            ));
+        }
     }
+    Ok(())
 }
 
 #[test]
