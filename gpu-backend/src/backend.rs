@@ -161,7 +161,7 @@ impl GpuBackend {
                 pipelines.get(
                     &ctx.device,
                     inst.material.shading,
-                    inst.material.blend,
+                    inst.material.raster_state(),
                     format,
                 );
             }
@@ -242,7 +242,12 @@ impl GpuBackend {
                         continue;
                     }
                     let m = &inst.material;
-                    pass.set_pipeline(pipelines.get(&ctx.device, m.shading, m.blend, format));
+                    pass.set_pipeline(pipelines.get(
+                        &ctx.device,
+                        m.shading,
+                        m.raster_state(),
+                        format,
+                    ));
                     pass.set_bind_group(1, instance_group, &[(i as u64 * stride) as u32]);
                     if let (Shading::Textured, Some(tex)) = (m.shading, &m.texture) {
                         pass.set_bind_group(2, &resources.textures[&tex.id()].bind_group, &[]);

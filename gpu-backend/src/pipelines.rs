@@ -5,7 +5,10 @@ use std::collections::HashMap;
 
 use shaders::layout::{VertexFormat, VertexLayout};
 use shaders::shading::wgsl_source;
-use shaders::{Blend, FrameUniforms, InstanceUniforms, Shading, Vertex};
+use shaders::{
+    Blend, CullMode, DepthCompare, FrameUniforms, FrontFace, InstanceUniforms, RasterState,
+    Shading, Vertex,
+};
 
 /// The colour target format: 8-bit sRGB, shaded in linear light.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -19,7 +22,7 @@ pub(crate) struct Pipelines {
     plain_layout: wgpu::PipelineLayout,
     textured_layout: wgpu::PipelineLayout,
     modules: HashMap<Shading, wgpu::ShaderModule>,
-    pipelines: HashMap<(Shading, Blend, wgpu::TextureFormat), wgpu::RenderPipeline>,
+    pipelines: HashMap<(Shading, RasterState, wgpu::TextureFormat), wgpu::RenderPipeline>,
 }
 
 fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
@@ -40,6 +43,20 @@ fn vertex_format(f: VertexFormat) -> wgpu::VertexFormat {
         VertexFormat::Float32x2 => wgpu::VertexFormat::Float32x2,
         VertexFormat::Float32x3 => wgpu::VertexFormat::Float32x3,
         VertexFormat::Float32x4 => wgpu::VertexFormat::Float32x4,
+    }
+}
+
+/// The depth comparison of a [`DepthCompare`].
+fn compare_function(c: DepthCompare) -> wgpu::CompareFunction {
+    use wgpu::CompareFunction as F;
+    match c {
+        DepthCompare::Never => F::Never,
+        DepthCompare::Less => F::Less,
+        DepthCompare::LessEqual => F::LessEqual,
+        DepthCompare::Equal => F::Equal,
+        DepthCompare::GreaterEqual => F::GreaterEqual,
+        DepthCompare::Greater => F::Greater,
+        DepthCompare::Always => F::Always,
     }
 }
 
@@ -137,12 +154,13 @@ impl Pipelines {
         self.pipelines.clear();
     }
 
-    /// The pipeline for `shading` with `blend` into `format`, created once.
+    /// The pipeline for `shading` with fixed-function `state` into
+    /// `format`, created once.
     pub fn get(
         &mut self,
         device: &wgpu::Device,
         shading: Shading,
-        blend: Blend,
+        state: RasterState,
         format: wgpu::TextureFormat,
     ) -> &wgpu::RenderPipeline {
         let module = self.modules.entry(shading).or_insert_with(|| {
@@ -157,7 +175,7 @@ impl Pipelines {
             &self.plain_layout
         };
         self.pipelines
-            .entry((shading, blend, format))
+            .entry((shading, state, format))
             .or_insert_with(|| {
                 let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
                     .into_iter()
@@ -182,14 +200,21 @@ impl Pipelines {
                     },
                     primitive: wgpu::PrimitiveState {
                         topology: wgpu::PrimitiveTopology::TriangleList,
-                        front_face: wgpu::FrontFace::Ccw,
-                        cull_mode: Some(wgpu::Face::Back),
+                        front_face: match state.front_face {
+                            FrontFace::Ccw => wgpu::FrontFace::Ccw,
+                            FrontFace::Cw => wgpu::FrontFace::Cw,
+                        },
+                        cull_mode: match state.cull {
+                            CullMode::None => None,
+                            CullMode::Back => Some(wgpu::Face::Back),
+                            CullMode::Front => Some(wgpu::Face::Front),
+                        },
                         ..Default::default()
                     },
                     depth_stencil: Some(wgpu::DepthStencilState {
                         format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(blend.writes_depth()),
-                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        depth_write_enabled: Some(state.depth_write),
+                        depth_compare: Some(compare_function(state.depth_compare)),
                         stencil: Default::default(),
                         bias: Default::default(),
                     }),
@@ -200,7 +225,7 @@ impl Pipelines {
                         compilation_options: Default::default(),
                         targets: &[Some(wgpu::ColorTargetState {
                             format,
-                            blend: blend_state(blend),
+                            blend: blend_state(state.blend),
                             write_mask: wgpu::ColorWrites::ALL,
                         })],
                     }),

@@ -342,6 +342,18 @@ impl Material {
             && self.specular.to_array().into_iter().all(ok)
             && ok(self.shininess)
     }
+    /// How this material is drawn: back faces culled, counter-clockwise
+    /// front faces, depth test `Less`, depth written unless blended. Both
+    /// backends take their fixed-function state from here.
+    pub fn raster_state(&self) -> crate::RasterState {
+        crate::RasterState {
+            cull: crate::CullMode::Back,
+            front_face: crate::FrontFace::Ccw,
+            depth_compare: crate::DepthCompare::Less,
+            depth_write: self.blend.writes_depth(),
+            blend: self.blend,
+        }
+    }
     /// The same material with another blend mode.
     pub fn with_blend(mut self, blend: Blend) -> Self {
         self.blend = blend;

@@ -10,7 +10,7 @@ use shaders::{Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError
 
 use crate::error::DrawError;
 use crate::pipeline::Rasterizer;
-use crate::state::{CullMode, DepthCompare, FrontFace, Interpolation, PipelineState};
+use crate::state::PipelineState;
 use crate::stats::Stats;
 use crate::target::{ColorFormat, Target};
 
@@ -138,14 +138,7 @@ impl SoftBackend {
                 .or_insert_with(|| Arc::new(instance.mesh.vertices()))
                 .clone();
             let material = &instance.material;
-            let state = PipelineState {
-                cull: CullMode::Back,
-                front_face: FrontFace::Ccw,
-                depth_compare: DepthCompare::Less,
-                depth_write: material.blend.writes_depth(),
-                blend: material.blend,
-                interpolation: Interpolation::Perspective,
-            };
+            let state = PipelineState::from_raster(material.raster_state());
             let texture = material.texture.as_deref();
             let s = self.raster.draw(
                 target,

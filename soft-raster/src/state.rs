@@ -1,63 +1,6 @@
 //! Fixed-function pipeline state: culling, depth, blending, interpolation.
 
-pub use shaders::Blend;
-
-/// Which triangles are discarded by facing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum CullMode {
-    /// Draw both faces.
-    None,
-    /// Discard back faces (the default, as for closed meshes).
-    #[default]
-    Back,
-    /// Discard front faces.
-    Front,
-}
-
-/// Which winding, seen in NDC (+y up), is the front face.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum FrontFace {
-    /// Counter-clockwise (the default, as in Vulkan/WebGPU with our meshes).
-    #[default]
-    Ccw,
-    /// Clockwise.
-    Cw,
-}
-
-/// Depth comparison: a fragment passes if `fragment_depth OP stored_depth`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum DepthCompare {
-    /// Never passes.
-    Never,
-    /// `<` (the default).
-    #[default]
-    Less,
-    /// `<=`.
-    LessEqual,
-    /// `==`.
-    Equal,
-    /// `>=`.
-    GreaterEqual,
-    /// `>`.
-    Greater,
-    /// Always passes (no test).
-    Always,
-}
-
-impl DepthCompare {
-    #[inline(always)]
-    pub(crate) fn passes(self, fragment: f32, stored: f32) -> bool {
-        match self {
-            Self::Never => false,
-            Self::Less => fragment < stored,
-            Self::LessEqual => fragment <= stored,
-            Self::Equal => fragment == stored,
-            Self::GreaterEqual => fragment >= stored,
-            Self::Greater => fragment > stored,
-            Self::Always => true,
-        }
-    }
-}
+pub use shaders::{Blend, CullMode, DepthCompare, FrontFace, RasterState};
 
 /// How varyings are interpolated across a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -86,6 +29,22 @@ pub struct PipelineState {
     pub blend: Blend,
     /// Varying interpolation.
     pub interpolation: Interpolation,
+}
+
+impl PipelineState {
+    /// The state of a material's draw (see
+    /// [`Material::raster_state`](shaders::Material::raster_state)) with
+    /// perspective-correct varyings.
+    pub fn from_raster(r: RasterState) -> Self {
+        Self {
+            cull: r.cull,
+            front_face: r.front_face,
+            depth_compare: r.depth_compare,
+            depth_write: r.depth_write,
+            blend: r.blend,
+            interpolation: Interpolation::Perspective,
+        }
+    }
 }
 
 impl Default for PipelineState {
