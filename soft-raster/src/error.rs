@@ -29,6 +29,13 @@ pub enum DrawError {
         /// Number of vertices.
         vertex_count: usize,
     },
+    /// There is not enough memory for a target of this size.
+    OutOfMemory {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
     /// A thread pool could not be built.
     ThreadPool(String),
 }
@@ -56,6 +63,9 @@ impl fmt::Display for DrawError {
                 f,
                 "index {index} at position {position} is out of range: the vertex buffer has {vertex_count} vertices"
             ),
+            Self::OutOfMemory { width, height } => {
+                write!(f, "not enough memory for a {width}×{height} render target")
+            }
             Self::ThreadPool(msg) => write!(f, "cannot create the rasterizer's thread pool: {msg}"),
         }
     }

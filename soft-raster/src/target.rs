@@ -88,9 +88,22 @@ impl Target {
         }
         let (tiles_x, tiles_y) = (width.div_ceil(TILE), height.div_ceil(TILE));
         let n = (tiles_x * tiles_y) as usize * TILE_PIXELS;
+        // Large targets are gigabytes: ask for the memory instead of aborting.
+        fn filled<T: Clone>(
+            n: usize,
+            value: T,
+            width: u32,
+            height: u32,
+        ) -> Result<Vec<T>, DrawError> {
+            let mut v = Vec::new();
+            v.try_reserve_exact(n)
+                .map_err(|_| DrawError::OutOfMemory { width, height })?;
+            v.resize(n, value);
+            Ok(v)
+        }
         let color = match format {
-            ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(vec![[0; 4]; n]),
-            ColorFormat::Rgba32Float => ColorTiles::Linear(vec![[0.0; 4]; n]),
+            ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(filled(n, [0; 4], width, height)?),
+            ColorFormat::Rgba32Float => ColorTiles::Linear(filled(n, [0.0; 4], width, height)?),
         };
         Ok(Self {
             width,
@@ -98,7 +111,7 @@ impl Target {
             tiles_x,
             tiles_y,
             color,
-            depth: vec![1.0; n],
+            depth: filled(n, 1.0, width, height)?,
         })
     }
 

@@ -7,7 +7,10 @@ use crate::{Aabb, Dir3, Hit, Point3, Ray, Vec3};
 ///
 /// Spheres are the cheapest bounding volume and the classic ray-tracing
 /// primitive. A sphere with a radius that is not positive and finite is
-/// degenerate and is never hit.
+/// degenerate: rays never hit it, and [`contains`](Sphere::contains) and
+/// [`signed_distance`](Sphere::signed_distance) then describe the
+/// point-distance test literally (a radius-0 sphere contains only its
+/// centre; a negative radius contains nothing).
 ///
 /// ```
 /// use typed_math::{Point3, Sphere, World};
@@ -35,7 +38,7 @@ impl<F> Sphere<F> {
     /// True if `p` lies inside or on the sphere.
     #[inline]
     pub fn contains(&self, p: Point3<F>) -> bool {
-        p.distance_squared(self.center) <= self.radius * self.radius
+        self.radius >= 0.0 && p.distance_squared(self.center) <= self.radius * self.radius
     }
 
     /// Distance from the surface: positive outside, negative inside.

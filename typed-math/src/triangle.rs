@@ -75,7 +75,9 @@ impl<F> Triangle<F> {
         Some(Plane::from_point_normal(self.vertices[0], self.normal()?))
     }
 
-    /// The area; zero for a degenerate triangle.
+    /// The area (half the cross product's length): zero when the vertices
+    /// are collinear, tiny for the slivers that [`normal`](Triangle::normal)
+    /// already treats as degenerate.
     #[inline]
     pub fn area(&self) -> f32 {
         let [a, b, c] = self.vertices;
