@@ -19,56 +19,15 @@
 //!   from behind (`culled`, all back faces). Throughput in triangles.
 
 use std::hint::black_box;
-use std::sync::Arc;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use shaders::{Camera, Instance, Light, Material, Mesh, Scene, Shading, generate};
+use shaders::Scene;
 use soft_raster::SoftBackend;
-use typed_math::{Dir3, Mat4, Point3, Vec3, degs, linear_rgb, linear_rgba};
 
-const FOV_DEG: f32 = 45.0;
-
-fn lit_scene(
-    camera: Camera,
-    mesh: Mesh,
-    transform: Mat4<typed_math::Model, typed_math::World>,
-) -> Scene {
-    let mut scene = Scene::new(camera);
-    scene.add_light(Light::Directional {
-        direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).expect("light direction"),
-        color: linear_rgb(1.0, 1.0, 1.0),
-        intensity: 1.0,
-    });
-    scene.add(Instance {
-        mesh: Arc::new(mesh),
-        transform,
-        material: Material::new(Shading::Lambert, linear_rgba(0.8, 0.3, 0.2, 1.0)),
-    });
-    scene
-}
-
-/// Camera distance at which a unit sphere's silhouette spans `fraction` of
-/// the image height under a vertical field of view `fov_deg`: the
-/// silhouette's half-angle α satisfies tan α = fraction · tan(fov / 2) and
-/// sin α = 1 / d.
-fn distance_for(fraction: f32, fov_deg: f32) -> f32 {
-    let t = fraction * (0.5 * fov_deg).to_radians().tan();
-    (1.0 + 1.0 / (t * t)).sqrt()
-}
-
-fn sphere_scene(sectors: u32, stacks: u32, distance: f32, w: u32, h: u32) -> Scene {
-    let camera = Camera::look_at(
-        Point3::new(0.0, 0.0, distance),
-        Point3::ORIGIN,
-        degs(FOV_DEG),
-        w,
-        h,
-    )
-    .expect("camera");
-    let mesh = generate::uv_sphere(1.0, sectors, stacks).expect("sphere");
-    lit_scene(camera, mesh, Mat4::IDENTITY)
-}
+#[path = "common/mod.rs"]
+mod scenes;
+use scenes::{distance_for, grid, quads, sphere};
 
 fn triangles(scene: &Scene) -> u64 {
     scene
@@ -100,7 +59,7 @@ fn sphere_classic(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
     for n in [4u32, 16, 64, 256, 1024] {
-        let scene = sphere_scene(n, n, 3.0, 640, 480);
+        let scene = sphere(n, n, 3.0, 640, 480);
         let tris = triangles(&scene);
         bench_scene(
             &mut g,
@@ -121,14 +80,14 @@ const FILL_SPHERES: [(&str, u32, u32); 4] = [
 ];
 
 fn sphere_fill(c: &mut Criterion) {
-    let d = distance_for(0.87, FOV_DEG);
+    let d = distance_for(0.87);
     for (w, h) in [(640u32, 480u32), (1920, 1080)] {
         let mut g = c.benchmark_group(format!("sphere_fill_{w}x{h}"));
         g.sample_size(10)
             .warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(2));
         for (label, sectors, stacks) in FILL_SPHERES {
-            let scene = sphere_scene(sectors, stacks, d, w, h);
+            let scene = sphere(sectors, stacks, d, w, h);
             let tris = triangles(&scene);
             bench_scene(
                 &mut g,
@@ -141,37 +100,6 @@ fn sphere_fill(c: &mut Criterion) {
     }
 }
 
-/// `layers` quads at z = 0, −0.01, …, each covering the whole view of a
-/// camera at z = 3 (drawn far to near when `back_to_front`).
-fn quads_scene(layers: u32, back_to_front: bool, w: u32, h: u32) -> Scene {
-    let mut positions = Vec::new();
-    let mut tris = Vec::new();
-    for k in 0..layers {
-        let layer = if back_to_front { layers - 1 - k } else { k };
-        let z = -0.01 * layer as f32;
-        let s = 10.0;
-        let base = positions.len() as u32;
-        positions.extend([
-            Point3::new(-s, -s, z),
-            Point3::new(s, -s, z),
-            Point3::new(s, s, z),
-            Point3::new(-s, s, z),
-        ]);
-        tris.push([base, base + 1, base + 2]);
-        tris.push([base, base + 2, base + 3]);
-    }
-    let camera = Camera::look_at(
-        Point3::new(0.0, 0.0, 3.0),
-        Point3::ORIGIN,
-        degs(FOV_DEG),
-        w,
-        h,
-    )
-    .expect("camera");
-    let mesh = Mesh::new(positions, tris).expect("quads");
-    lit_scene(camera, mesh, Mat4::IDENTITY)
-}
-
 fn fill_rate(c: &mut Criterion) {
     const LAYERS: u32 = 16;
     for (w, h) in [(640u32, 480u32), (1920, 1080)] {
@@ -180,7 +108,7 @@ fn fill_rate(c: &mut Criterion) {
             .warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(2));
         for (name, back_to_front) in [("back_to_front", true), ("front_to_back", false)] {
-            let scene = quads_scene(LAYERS, back_to_front, w, h);
+            let scene = quads(LAYERS, back_to_front, w, h);
             let pixels = u64::from(LAYERS) * u64::from(w) * u64::from(h);
             bench_scene(
                 &mut g,
@@ -198,24 +126,10 @@ fn vertex_rate(c: &mut Criterion) {
     g.sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
-    // A 1000 × 500 grid spanning the view of a camera at distance 3.
-    let (w, h) = (640u32, 480u32);
-    let half_h = 3.0 * (0.5 * FOV_DEG).to_radians().tan();
-    let half_w = half_h * w as f32 / h as f32;
-    let grid = generate::plane(2.0 * half_w, 2.0 * half_h, 1000, 500).expect("grid");
-    let tris = grid.triangles().len() as u64;
-    let camera = Camera::look_at(
-        Point3::new(0.0, 0.0, 3.0),
-        Point3::ORIGIN,
-        degs(FOV_DEG),
-        w,
-        h,
-    )
-    .expect("camera");
-    // The plane's normal is +y: rotated +90° about x it faces +z (the
-    // camera), −90° it faces away.
+    // The grid faces the camera (+90°) or away from it (−90°).
     for (name, angle) in [("tiny", 90.0), ("culled", -90.0)] {
-        let scene = lit_scene(camera, grid.clone(), Mat4::rotate_x(degs(angle)));
+        let scene = grid(angle);
+        let tris = triangles(&scene);
         bench_scene(
             &mut g,
             BenchmarkId::from_parameter(name),

@@ -6,74 +6,14 @@
 //!
 //! Prints `name median_ms min_ms` per scene.
 
-use std::sync::Arc;
 use std::time::Instant;
 
-use shaders::{Camera, Instance, Light, Material, Mesh, Scene, Shading, generate};
+use shaders::Scene;
 use soft_raster::SoftBackend;
-use typed_math::{Dir3, Mat4, Model, Point3, Vec3, World, degs, linear_rgb, linear_rgba};
 
-const FOV_DEG: f32 = 45.0;
-
-fn lit_scene(camera: Camera, mesh: Mesh, transform: Mat4<Model, World>) -> Scene {
-    let mut scene = Scene::new(camera);
-    scene.add_light(Light::Directional {
-        direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).expect("light direction"),
-        color: linear_rgb(1.0, 1.0, 1.0),
-        intensity: 1.0,
-    });
-    scene.add(Instance {
-        mesh: Arc::new(mesh),
-        transform,
-        material: Material::new(Shading::Lambert, linear_rgba(0.8, 0.3, 0.2, 1.0)),
-    });
-    scene
-}
-
-fn camera(distance: f32, w: u32, h: u32) -> Camera {
-    Camera::look_at(
-        Point3::new(0.0, 0.0, distance),
-        Point3::ORIGIN,
-        degs(FOV_DEG),
-        w,
-        h,
-    )
-    .expect("camera")
-}
-
-fn sphere(sectors: u32, stacks: u32, distance: f32, w: u32, h: u32) -> Scene {
-    let mesh = generate::uv_sphere(1.0, sectors, stacks).expect("sphere");
-    lit_scene(camera(distance, w, h), mesh, Mat4::IDENTITY)
-}
-
-fn quads(layers: u32, back_to_front: bool, w: u32, h: u32) -> Scene {
-    let mut positions = Vec::new();
-    let mut tris = Vec::new();
-    for k in 0..layers {
-        let layer = if back_to_front { layers - 1 - k } else { k };
-        let z = -0.01 * layer as f32;
-        let s = 10.0;
-        let base = positions.len() as u32;
-        positions.extend([
-            Point3::new(-s, -s, z),
-            Point3::new(s, -s, z),
-            Point3::new(s, s, z),
-            Point3::new(-s, s, z),
-        ]);
-        tris.push([base, base + 1, base + 2]);
-        tris.push([base, base + 2, base + 3]);
-    }
-    let mesh = Mesh::new(positions, tris).expect("quads");
-    lit_scene(camera(3.0, w, h), mesh, Mat4::IDENTITY)
-}
-
-fn grid(angle: f32) -> Scene {
-    let (w, h) = (640u32, 480u32);
-    let half_h = 3.0 * (0.5 * FOV_DEG).to_radians().tan();
-    let half_w = half_h * w as f32 / h as f32;
-    let mesh = generate::plane(2.0 * half_w, 2.0 * half_h, 1000, 500).expect("grid");
-    lit_scene(camera(3.0, w, h), mesh, Mat4::rotate_x(degs(angle)))
-}
+#[path = "../benches/common/mod.rs"]
+mod scenes;
+use scenes::{grid, quads, sphere};
 
 /// A named scene builder.
 type SceneFn = Box<dyn Fn() -> Scene>;
@@ -82,8 +22,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let frames: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(15);
     let filters: Vec<String> = args.collect();
-    let t = 0.87 * (0.5 * FOV_DEG).to_radians().tan();
-    let d = (1.0 + 1.0 / (t * t)).sqrt();
+    let d = scenes::distance_for(0.87);
     let scenes: Vec<(&str, SceneFn)> = vec![
         ("classic/4", Box::new(|| sphere(4, 4, 3.0, 640, 480))),
         ("classic/64", Box::new(|| sphere(64, 64, 3.0, 640, 480))),
