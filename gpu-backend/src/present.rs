@@ -144,27 +144,7 @@ impl Presenter {
         let (layout, pipeline, sampler) = ctx.scoped(|| {
             surface.configure(&ctx.device, &config);
             let device = &ctx.device;
-            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("blit image"),
-                entries: &[
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                            view_dimension: wgpu::TextureViewDimension::D2,
-                            multisampled: false,
-                        },
-                        count: None,
-                    },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 1,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                        count: None,
-                    },
-                ],
-            });
+            let layout = crate::pipelines::texture_sampler_layout(device, "blit image");
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some("blit"),
                 bind_group_layouts: &[Some(&layout)],
@@ -329,20 +309,13 @@ impl Presenter {
                     view_formats: &[],
                 });
                 let view = texture.create_view(&Default::default());
-                let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("presented image"),
+                let group = crate::pipelines::texture_sampler_group(
+                    &ctx.device,
+                    "presented image",
                     layout,
-                    entries: &[
-                        wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: wgpu::BindingResource::TextureView(&view),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 1,
-                            resource: wgpu::BindingResource::Sampler(sampler),
-                        },
-                    ],
-                });
+                    &view,
+                    sampler,
+                );
                 *uploaded = Some(Uploaded {
                     texture,
                     group,

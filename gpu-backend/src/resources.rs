@@ -86,20 +86,8 @@ impl Resources {
                 ..Default::default()
             });
             let view = gpu.create_view(&Default::default());
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("albedo"),
-                layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::Sampler(&sampler),
-                    },
-                ],
-            });
+            let bind_group =
+                crate::pipelines::texture_sampler_group(device, "albedo", layout, &view, &sampler);
             GpuTexture { bind_group }
         })
     }
