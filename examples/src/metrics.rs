@@ -18,7 +18,8 @@ pub struct Metrics {
     pub max_diff: u8,
     /// Peak signal-to-noise ratio over RGB, in dB (infinite if identical).
     pub psnr: f64,
-    /// Share of pixels covered (not the clear colour) in one image only.
+    /// Share of pixels covered (differing from the clear colour by more than
+    /// [`DIFF_THRESHOLD`]) in one image only.
     pub coverage_mismatch: f64,
     /// Share of pixels covered in the first image.
     pub covered: f64,
@@ -63,10 +64,15 @@ pub fn compare(a: &Image, b: &Image, clear: Color<Srgba8>) -> Option<Metrics> {
             let e = ca[i] as f64 - cb[i] as f64;
             sq += e * e;
         }
-        if (pa == clear) != (pb == clear) {
+        // "Covered" = visibly not the clear colour (beyond the threshold).
+        let (covered_a, covered_b) = (
+            channel_diff(pa, clear) > DIFF_THRESHOLD,
+            channel_diff(pb, clear) > DIFF_THRESHOLD,
+        );
+        if covered_a != covered_b {
             coverage += 1;
         }
-        if pa != clear {
+        if covered_a {
             covered += 1;
         }
     }

@@ -143,3 +143,134 @@ fn readback_handles_widths_that_are_not_multiples_of_64() {
         );
     }
 }
+
+/// A small deterministic generator, so failures reproduce.
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f32 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// Random scenes — random meshes, placements (including non-uniform
+/// scales and objects crossing the near plane), materials, blend modes,
+/// lights and cameras — agree on both backends within the same tolerances.
+#[test]
+fn random_scenes_agree() {
+    use shaders::{Blend, Camera, Instance, Light, Material, Scene, Shading, generate};
+    use std::sync::Arc;
+    use typed_math::{Dir3, Mat4, Point3, Vec3, degs, linear_rgb, linear_rgba};
+    let Some(gpu) = gpu() else { return };
+    let meshes = [
+        Arc::new(generate::uv_sphere(0.7, 24, 12).unwrap()),
+        Arc::new(generate::cube(1.0).unwrap()),
+        Arc::new(generate::torus(0.6, 0.2, 32, 12).unwrap()),
+        Arc::new(generate::cone(0.5, 1.0, 20).unwrap()),
+        Arc::new(generate::icosphere(0.6, 2).unwrap()),
+    ];
+    let shadings = [
+        Shading::Unlit,
+        Shading::Lambert,
+        Shading::BlinnPhong,
+        Shading::Normals,
+        Shading::Depth,
+    ];
+    let mut rng = Lcg(0x5eed);
+    for case in 0..24 {
+        let eye = Point3::new(
+            rng.range(-4.0, 4.0),
+            rng.range(-2.0, 3.0),
+            rng.range(2.5, 6.0),
+        );
+        let camera =
+            Camera::look_at(eye, Point3::ORIGIN, degs(rng.range(30.0, 90.0)), 160, 120).unwrap();
+        let mut scene =
+            Scene::new(camera.with_depth_range(rng.range(0.05, 0.5), rng.range(8.0, 30.0)));
+        scene.clear_color = linear_rgba(rng.next() * 0.2, rng.next() * 0.2, rng.next() * 0.2, 1.0);
+        scene.ambient = linear_rgb(0.05, 0.05, 0.05);
+        for _ in 0..(1 + (rng.next() * 3.0) as usize) {
+            let d = Vec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, -0.1),
+                rng.range(-1.0, 1.0),
+            );
+            let light = if rng.next() < 0.5 {
+                Light::Directional {
+                    direction: Dir3::new(d).unwrap(),
+                    color: linear_rgb(1.0, 0.9, 0.8),
+                    intensity: rng.range(0.3, 1.5),
+                }
+            } else {
+                Light::Point {
+                    position: Point3::new(
+                        rng.range(-3.0, 3.0),
+                        rng.range(0.5, 3.0),
+                        rng.range(-3.0, 3.0),
+                    ),
+                    color: linear_rgb(0.6, 0.8, 1.0),
+                    intensity: rng.range(1.0, 8.0),
+                }
+            };
+            scene.add_light(light);
+        }
+        for _ in 0..(2 + (rng.next() * 5.0) as usize) {
+            let mesh = meshes[(rng.next() * meshes.len() as f32) as usize % meshes.len()].clone();
+            let transform = Mat4::scale(
+                rng.range(0.4, 1.8),
+                rng.range(0.4, 1.8),
+                rng.range(0.4, 1.8),
+            )
+            .then_rotate_y(degs(rng.range(0.0, 360.0)))
+            .then_rotate_x(degs(rng.range(0.0, 360.0)))
+            .then_translate(Vec3::new(
+                rng.range(-2.5, 2.5),
+                rng.range(-1.5, 1.5),
+                rng.range(-2.5, 2.5),
+            ));
+            let shading = shadings[(rng.next() * shadings.len() as f32) as usize % shadings.len()];
+            let colour = linear_rgba(rng.next(), rng.next(), rng.next(), rng.range(0.3, 1.0));
+            let blend = [
+                Blend::Replace,
+                Blend::Replace,
+                Blend::AlphaOver,
+                Blend::Additive,
+            ][(rng.next() * 4.0) as usize % 4];
+            scene.add(Instance {
+                mesh,
+                transform,
+                material: Material::new(shading, colour).with_blend(blend),
+            });
+        }
+        let cpu_image = SoftBackend::new().render(&scene).expect("CPU render");
+        let gpu_image = gpu
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .render(&scene)
+            .expect("GPU render");
+        let m = compare(&cpu_image, &gpu_image, scene.clear_color.to_srgb8()).expect("same size");
+        println!("random scene {case}: {m}");
+        // No `max_diff` ceiling here: random objects interpenetrate, and where
+        // two surfaces meet at nearly equal depth single pixels may resolve
+        // differently; the share limits still apply.
+        if m.differing > MAX_DIFFERING || m.coverage_mismatch > MAX_COVERAGE_MISMATCH {
+            let dir = out_dir(&format!("random-{case}"));
+            cpu_image.save_png(dir.join("cpu.png")).unwrap();
+            gpu_image.save_png(dir.join("gpu.png")).unwrap();
+            heat_map(&cpu_image, &gpu_image)
+                .unwrap()
+                .save_png(dir.join("diff.png"))
+                .unwrap();
+            panic!(
+                "random scene {case}: backends disagree: {m}; images in {}",
+                dir.display()
+            );
+        }
+    }
+}

@@ -209,7 +209,11 @@ impl GpuBackend {
 
             let mut encoder = ctx.device.create_command_encoder(&Default::default());
             {
-                let c = scene.clear_color.to_array().map(f64::from);
+                // The clear colour snapped to the linear value of its sRGB8
+                // code, so that the driver's conversion lands on the code
+                // the CPU backend writes.
+                let clear = scene.clear_color.to_srgb8().to_linear();
+                let c = clear.to_array().map(f64::from);
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("scene"),
                     color_attachments: &[Some(wgpu::RenderPassColorAttachment {
