@@ -278,6 +278,22 @@ fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
     shot
 }
 
+/// Writes `shot` to `target/tmp/viewer/<backend>.png`, to look at.
+fn save_screenshot(shot: &Screenshot, backend: &str) {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("viewer");
+    std::fs::create_dir_all(&dir).expect("create the screenshot directory");
+    let bytes: Vec<u8> = shot
+        .rgb
+        .iter()
+        .flat_map(|&[r, g, b]| [r, g, b, 255])
+        .collect();
+    let image = shaders::Image::from_rgba8(shot.width as u32, shot.height as u32, &bytes)
+        .expect("the screenshot has a valid size");
+    let path = dir.join(format!("{backend}.png"));
+    image.save_png(&path).expect("write the screenshot");
+    println!("{backend} screenshot: {}", path.display());
+}
+
 /// Checks that `shot` shows the showcase, not a blank or single-colour
 /// screen.
 fn check_showcase(backend: &str, shot: &Screenshot) {
@@ -357,8 +373,10 @@ fn viewer_presents_the_showcase_on_both_backends() {
     }
     let (_xvfb, display) = start_xvfb();
     let gpu = screenshot_viewer(display, "gpu");
+    save_screenshot(&gpu, "gpu");
     check_showcase("gpu", &gpu);
     let cpu = screenshot_viewer(display, "cpu");
+    save_screenshot(&cpu, "cpu");
     check_showcase("cpu", &cpu);
 
     // The same view on both backends: the CPU blit path keeps orientation
