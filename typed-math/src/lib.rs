@@ -47,9 +47,9 @@ pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, ba
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
 pub use color::{
-    Color, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
-    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba, srgb, srgb_decode,
-    srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+    Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb, LinearRgba,
+    PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba,
+    srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
 };
 pub use dir::Dir3;
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};

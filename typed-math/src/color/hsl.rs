@@ -85,7 +85,7 @@ impl Color<Srgb> {
         let min = r.min(g).min(b);
         let l = (max + min) * 0.5;
         let d = max - min;
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return Color::<Hsl>::new(Angle::ZERO, 0.0, l);
         }
         let mut s = if l == 0.0 || l == 1.0 {

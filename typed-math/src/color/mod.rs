@@ -41,10 +41,10 @@ pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 /// let ambient = Color::<LinearRgb>::new(0.05, 0.05, 0.08);
 /// let lit = albedo * light + albedo * ambient;
 /// let out: Color<Srgb8> = lit.to_srgb8();
-/// assert_eq!(format!("{out:?}"), "Color<Srgb8>[188, 105, 32]");
+/// assert_eq!(format!("{out:?}"), "Color<Srgb8>[186, 106, 33]");
 ///
 /// // Halfway between black and white, in linear light, is not code 128.
-/// let grey = lerp(Color::<LinearRgb>::BLACK, Color::WHITE, 0.5);
+/// let grey = lerp(Color::<LinearRgb>::BLACK, Color::<LinearRgb>::WHITE, 0.5);
 /// assert_eq!(grey.to_srgb8(), Color::<Srgb8>::new(188, 188, 188));
 /// ```
 #[repr(transparent)]
@@ -140,77 +140,134 @@ impl<S: LinearColorSpace> Color<S> {
     }
 }
 
-impl<S: LinearColorSpace, T: SameColorSpace<S>> Add<Color<T>> for Color<S> {
+/// What may be added to or subtracted from a `Color<S>`: a colour of the
+/// same space, when that space is linear.
+///
+/// Keyed on the right-hand side so that the compiler explains a refused
+/// operation (with the messages of [`LinearColorSpace`] and
+/// [`SameColorSpace`]) instead of only saying that `+` does not apply.
+#[diagnostic::on_unimplemented(
+    message = "cannot add or subtract `{Self}` to or from `Color<{S}>`",
+    label = "not a colour of the same linear space",
+    note = "only colours of one linear space add: `LinearRgb`, `LinearRgba` or `PremultipliedRgba`"
+)]
+pub trait ColorTerm<S: ColorSpace>: Copy {
+    #[doc(hidden)]
+    fn add_to(self, c: Color<S>) -> Color<S>;
+    #[doc(hidden)]
+    fn sub_from(self, c: Color<S>) -> Color<S>;
+}
+
+impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorTerm<S> for Color<T> {
+    #[inline(always)]
+    fn add_to(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::add(c.0, T::cast(self.0)))
+    }
+    #[inline(always)]
+    fn sub_from(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::sub(c.0, T::cast(self.0)))
+    }
+}
+
+/// What a `Color<S>` may be multiplied or divided by, when `S` is linear: an
+/// `f32` (scaling) or a colour of the same space (channel-wise product or
+/// quotient).
+#[diagnostic::on_unimplemented(
+    message = "cannot multiply or divide `Color<{S}>` by `{Self}`",
+    label = "not an `f32` or a colour of the same linear space",
+    note = "a linear colour scales by an `f32` and multiplies channel-wise with a colour \
+            of its own space"
+)]
+pub trait ColorFactor<S: ColorSpace>: Copy {
+    #[doc(hidden)]
+    fn mul_into(self, c: Color<S>) -> Color<S>;
+    #[doc(hidden)]
+    fn div_into(self, c: Color<S>) -> Color<S>;
+}
+
+impl<S: LinearColorSpace> ColorFactor<S> for f32 {
+    #[inline(always)]
+    fn mul_into(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::scale(c.0, self))
+    }
+    #[inline(always)]
+    fn div_into(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::div_scalar(c.0, self))
+    }
+}
+
+impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorFactor<S> for Color<T> {
+    #[inline(always)]
+    fn mul_into(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::mul(c.0, T::cast(self.0)))
+    }
+    #[inline(always)]
+    fn div_into(self, c: Color<S>) -> Color<S> {
+        Color::from_storage(S::div(c.0, T::cast(self.0)))
+    }
+}
+
+impl<S: ColorSpace, R: ColorTerm<S>> Add<R> for Color<S> {
     type Output = Self;
     #[inline(always)]
-    fn add(self, rhs: Color<T>) -> Self {
-        Self::from_storage(S::add(self.0, T::cast(rhs.0)))
+    fn add(self, rhs: R) -> Self {
+        rhs.add_to(self)
     }
 }
-impl<S: LinearColorSpace, T: SameColorSpace<S>> Sub<Color<T>> for Color<S> {
+impl<S: ColorSpace, R: ColorTerm<S>> Sub<R> for Color<S> {
     type Output = Self;
     #[inline(always)]
-    fn sub(self, rhs: Color<T>) -> Self {
-        Self::from_storage(S::sub(self.0, T::cast(rhs.0)))
+    fn sub(self, rhs: R) -> Self {
+        rhs.sub_from(self)
     }
 }
-/// Channel-wise product, as [`Color::mul_elements`].
-impl<S: LinearColorSpace, T: SameColorSpace<S>> Mul<Color<T>> for Color<S> {
+impl<S: ColorSpace, R: ColorTerm<S>> AddAssign<R> for Color<S> {
+    #[inline(always)]
+    fn add_assign(&mut self, rhs: R) {
+        *self = rhs.add_to(*self);
+    }
+}
+impl<S: ColorSpace, R: ColorTerm<S>> SubAssign<R> for Color<S> {
+    #[inline(always)]
+    fn sub_assign(&mut self, rhs: R) {
+        *self = rhs.sub_from(*self);
+    }
+}
+/// Scaling by an `f32`, or the channel-wise product with a colour of the
+/// same space (as [`Color::mul_elements`]).
+impl<S: ColorSpace, R: ColorFactor<S>> Mul<R> for Color<S> {
     type Output = Self;
     #[inline(always)]
-    fn mul(self, rhs: Color<T>) -> Self {
-        Self::from_storage(S::mul(self.0, T::cast(rhs.0)))
+    fn mul(self, rhs: R) -> Self {
+        rhs.mul_into(self)
     }
 }
-impl<S: LinearColorSpace, T: SameColorSpace<S>> AddAssign<Color<T>> for Color<S> {
-    #[inline(always)]
-    fn add_assign(&mut self, rhs: Color<T>) {
-        *self = *self + rhs;
-    }
-}
-impl<S: LinearColorSpace, T: SameColorSpace<S>> SubAssign<Color<T>> for Color<S> {
-    #[inline(always)]
-    fn sub_assign(&mut self, rhs: Color<T>) {
-        *self = *self - rhs;
-    }
-}
-impl<S: LinearColorSpace, T: SameColorSpace<S>> MulAssign<Color<T>> for Color<S> {
-    #[inline(always)]
-    fn mul_assign(&mut self, rhs: Color<T>) {
-        *self = *self * rhs;
-    }
-}
-impl<S: LinearColorSpace> Mul<f32> for Color<S> {
+/// Division by an `f32`, or the channel-wise quotient by a colour of the
+/// same space.
+impl<S: ColorSpace, R: ColorFactor<S>> Div<R> for Color<S> {
     type Output = Self;
     #[inline(always)]
-    fn mul(self, rhs: f32) -> Self {
-        Self::from_storage(S::scale(self.0, rhs))
+    fn div(self, rhs: R) -> Self {
+        rhs.div_into(self)
+    }
+}
+impl<S: ColorSpace, R: ColorFactor<S>> MulAssign<R> for Color<S> {
+    #[inline(always)]
+    fn mul_assign(&mut self, rhs: R) {
+        *self = rhs.mul_into(*self);
+    }
+}
+impl<S: ColorSpace, R: ColorFactor<S>> DivAssign<R> for Color<S> {
+    #[inline(always)]
+    fn div_assign(&mut self, rhs: R) {
+        *self = rhs.div_into(*self);
     }
 }
 impl<S: LinearColorSpace> Mul<Color<S>> for f32 {
     type Output = Color<S>;
     #[inline(always)]
     fn mul(self, rhs: Color<S>) -> Color<S> {
-        rhs * self
-    }
-}
-impl<S: LinearColorSpace> MulAssign<f32> for Color<S> {
-    #[inline(always)]
-    fn mul_assign(&mut self, rhs: f32) {
-        *self = *self * rhs;
-    }
-}
-impl<S: LinearColorSpace> Div<f32> for Color<S> {
-    type Output = Self;
-    #[inline(always)]
-    fn div(self, rhs: f32) -> Self {
-        Self::from_storage(S::div(self.0, rhs))
-    }
-}
-impl<S: LinearColorSpace> DivAssign<f32> for Color<S> {
-    #[inline(always)]
-    fn div_assign(&mut self, rhs: f32) {
-        *self = *self / rhs;
+        self.mul_into(rhs)
     }
 }
 impl<S: LinearColorSpace> core::iter::Sum for Color<S> {

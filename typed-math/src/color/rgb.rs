@@ -412,7 +412,7 @@ impl Color<Srgb8> {
     ///
     /// ```
     /// use typed_math::{Color, Srgb8};
-    /// assert_eq!(Color::<Srgb8>::from_hex(0xff8000), Color::new(255, 128, 0));
+    /// assert_eq!(Color::<Srgb8>::from_hex(0xff8000), Color::<Srgb8>::new(255, 128, 0));
     /// assert_eq!(Color::<Srgb8>::new(255, 128, 0).to_hex(), 0xff8000);
     /// ```
     #[inline(always)]
@@ -468,7 +468,7 @@ impl Color<Srgba8> {
     ///
     /// ```
     /// use typed_math::{Color, Srgba8};
-    /// assert_eq!(Color::<Srgba8>::from_hex(0xff800040), Color::new(255, 128, 0, 64));
+    /// assert_eq!(Color::<Srgba8>::from_hex(0xff800040), Color::<Srgba8>::new(255, 128, 0, 64));
     /// assert_eq!(Color::<Srgba8>::new(255, 128, 0, 64).to_hex(), 0xff800040);
     /// ```
     #[inline(always)]

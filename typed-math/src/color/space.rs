@@ -55,7 +55,9 @@ pub trait LinearColorSpace: ColorSpace {
     #[doc(hidden)]
     fn scale(a: Self::Storage, s: f32) -> Self::Storage;
     #[doc(hidden)]
-    fn div(a: Self::Storage, s: f32) -> Self::Storage;
+    fn div(a: Self::Storage, b: Self::Storage) -> Self::Storage;
+    #[doc(hidden)]
+    fn div_scalar(a: Self::Storage, s: f32) -> Self::Storage;
 }
 
 /// Implemented by `S` itself only: the right-hand side of colour arithmetic
@@ -119,7 +121,11 @@ macro_rules! linear_space {
                 a * s
             }
             #[inline(always)]
-            fn div(a: $glam, s: f32) -> $glam {
+            fn div(a: $glam, b: $glam) -> $glam {
+                a / b
+            }
+            #[inline(always)]
+            fn div_scalar(a: $glam, s: f32) -> $glam {
                 a / s
             }
         }
