@@ -34,7 +34,25 @@ pub trait ColorSpace: sealed::Sealed + 'static {
 /// ([`Linear`](crate::Linear)).
 ///
 /// Implemented by [`LinearRgb`], [`LinearRgba`] and [`PremultipliedRgba`]
-/// only.
+/// only. Blending encoded values does not compile:
+///
+/// ```compile_fail
+/// use typed_math::{lerp, srgb};
+/// let _ = lerp(srgb(1.0, 0.0, 0.0), srgb(0.0, 0.0, 1.0), 0.5);
+/// ```
+///
+/// ```compile_fail
+/// use typed_math::srgb8;
+/// let _ = srgb8(255, 0, 0) + srgb8(0, 0, 255);
+/// ```
+///
+/// Decode first:
+///
+/// ```
+/// use typed_math::{lerp, srgb8};
+/// let purple = lerp(srgb8(255, 0, 0).to_linear(), srgb8(0, 0, 255).to_linear(), 0.5);
+/// assert_eq!(purple.to_srgb8(), srgb8(188, 0, 188));
+/// ```
 #[diagnostic::on_unimplemented(
     message = "`Color<{Self}>` cannot be added, scaled or blended",
     label = "sRGB-encoded colours cannot be added or blended; convert with `.to_linear()` first",
@@ -62,6 +80,11 @@ pub trait LinearColorSpace: ColorSpace {
 
 /// Implemented by `S` itself only: the right-hand side of colour arithmetic
 /// must be in the same space as the left-hand side.
+///
+/// ```compile_fail
+/// use typed_math::{linear_rgb, srgb};
+/// let _ = linear_rgb(0.5, 0.5, 0.5) + srgb(0.5, 0.5, 0.5);
+/// ```
 #[diagnostic::on_unimplemented(
     message = "cannot combine a `Color<{S}>` with a `Color<{Self}>`",
     label = "expected a `Color<{S}>` here",
