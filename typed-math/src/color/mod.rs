@@ -151,12 +151,20 @@ impl<S: LinearColorSpace> Color<S> {
     label = "not a colour of the same linear space",
     note = "only colours of one linear space add: `LinearRgb`, `LinearRgba` or `PremultipliedRgba`"
 )]
-pub trait ColorTerm<S: ColorSpace>: Copy {
+pub trait ColorTerm<S: ColorSpace>: Copy + operand::Sealed {
     #[doc(hidden)]
     fn add_to(self, c: Color<S>) -> Color<S>;
     #[doc(hidden)]
     fn sub_from(self, c: Color<S>) -> Color<S>;
 }
+
+mod operand {
+    /// Keeps the colour-operand traits closed: only this crate decides what
+    /// a colour may be combined with.
+    pub trait Sealed {}
+}
+impl<T: ColorSpace> operand::Sealed for Color<T> {}
+impl operand::Sealed for f32 {}
 
 impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorTerm<S> for Color<T> {
     #[inline(always)]
@@ -178,7 +186,7 @@ impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorTerm<S> for Color<T> {
     note = "a linear colour scales by an `f32` and multiplies channel-wise with a colour \
             of its own space"
 )]
-pub trait ColorFactor<S: ColorSpace>: Copy {
+pub trait ColorFactor<S: ColorSpace>: Copy + operand::Sealed {
     #[doc(hidden)]
     fn mul_into(self, c: Color<S>) -> Color<S>;
     #[doc(hidden)]
