@@ -15,10 +15,23 @@ use crate::resources::Resources;
 /// frames.
 ///
 /// ```no_run
-/// use shaders::Backend;
-/// let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (e.g. mesa-vulkan-drivers)");
-/// # let scene: shaders::Scene = unimplemented!();
-/// let image = gpu.render(&scene).unwrap();
+/// use std::sync::Arc;
+/// use shaders::{generate, Backend, Camera, Instance, Light, Material, Scene, Shading};
+/// use typed_math::{degs, linear_rgb, linear_rgba, Dir3, Mat4, Point3};
+///
+/// let camera = Camera::look_at(Point3::new(0.0, 0.0, 3.0), Point3::ORIGIN, degs(45.0), 640, 480)?;
+/// let mut scene = Scene::new(camera);
+/// scene.add_light(Light::Directional { direction: Dir3::NEG_Z, color: linear_rgb(1.0, 1.0, 1.0), intensity: 1.0 });
+/// scene.add(Instance {
+///     mesh: Arc::new(generate::uv_sphere(1.0, 32, 16)?),
+///     transform: Mat4::IDENTITY,
+///     material: Material::new(Shading::Lambert, linear_rgba(0.8, 0.2, 0.2, 1.0)),
+/// });
+/// // Fails with instructions when no Vulkan adapter is installed.
+/// let mut gpu = gpu_backend::GpuBackend::new()?;
+/// let image = gpu.render(&scene)?; // same scene, same pixels as soft-raster
+/// image.save_png("sphere.png")?;
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub struct GpuBackend {
     ctx: GpuContext,
