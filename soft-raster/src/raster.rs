@@ -104,12 +104,72 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             e[2] + k0 * step[2],
         ];
         let interp = interp.get_or_insert_with(|| Interp::new(v));
-        for x in x0 + k0 as u32..=x0 + k1 as u32 {
+        let (mut x, last) = (x0 + k0 as u32, x0 + k1 as u32);
+        // Four pixels at a time: barycentrics, depth and the depth test in
+        // glam's SIMD `Vec4` lanes (the same f32 operations as the scalar
+        // path, so the same bits), then shading for the lanes that passed.
+        // The four pixels are adjacent in the tile's row-major storage.
+        while x + 3 <= last {
+            let lanes = |i: usize| {
+                glam::Vec4::new(
+                    e[i] as f32,
+                    (e[i] + step[i]) as f32,
+                    (e[i] + 2 * step[i]) as f32,
+                    (e[i] + 3 * step[i]) as f32,
+                ) * t.inv_area
+            };
+            let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
+            let depth =
+                (l0 * t.z[0] + l1 * t.z[1] + l2 * t.z[2]).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+            let i = in_tile(x, y);
+            let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
+            let mut pass = depth_test4(state, depth, stored);
+            while pass != 0 {
+                let k = pass.trailing_zeros() as usize;
+                pass &= pass - 1;
+                let l = [l0[k], l1[k], l2[k]];
+                shade_fragment(
+                    t,
+                    interp,
+                    tile,
+                    state,
+                    fs,
+                    enc,
+                    counts,
+                    x + k as u32,
+                    y,
+                    l,
+                    depth[k],
+                );
+            }
+            for (ei, si) in e.iter_mut().zip(step) {
+                *ei += 4 * si;
+            }
+            x += 4;
+        }
+        while x <= last {
             shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
+            x += 1;
         }
+    }
+}
+
+/// The depth test of four adjacent pixels, as a bit mask (bit k: pixel k
+/// passes), with exactly the comparisons of [`DepthCompare::passes`].
+#[inline(always)]
+fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
+    use shaders::DepthCompare as C;
+    match state.depth_compare {
+        C::Never => 0,
+        C::Less => depth.cmplt(stored).bitmask(),
+        C::LessEqual => depth.cmple(stored).bitmask(),
+        C::Equal => depth.cmpeq(stored).bitmask(),
+        C::GreaterEqual => depth.cmpge(stored).bitmask(),
+        C::Greater => depth.cmpgt(stored).bitmask(),
+        C::Always => 0b1111,
     }
 }
 
@@ -161,16 +221,41 @@ fn shade_pixel<V, FS>(
     V: Affine,
     FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
 {
-    // Screen-space barycentrics from the exact edge values.
-    let l1 = e[1] as f32 * t.inv_area;
-    let l2 = e[2] as f32 * t.inv_area;
-    // From its own exact edge value, not 1 − l1 − l2: never negative inside.
-    let l0 = e[0] as f32 * t.inv_area;
-    let depth = (l0 * t.z[0] + l1 * t.z[1] + l2 * t.z[2]).clamp(0.0, 1.0);
-    let i = in_tile(x, y);
-    if !state.depth_compare.passes(depth, tile.depth[i]) {
+    // Screen-space barycentrics from the exact edge values; the third from
+    // its own edge value, not 1 − l1 − l2, so it is never negative inside.
+    let l = [
+        e[0] as f32 * t.inv_area,
+        e[1] as f32 * t.inv_area,
+        e[2] as f32 * t.inv_area,
+    ];
+    let depth = (l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2]).clamp(0.0, 1.0);
+    if !state.depth_compare.passes(depth, tile.depth[in_tile(x, y)]) {
         return;
     }
+    shade_fragment(t, interp, tile, state, fs, enc, counts, x, y, l, depth);
+}
+
+/// Shades a fragment that passed the depth test, from its screen-space
+/// barycentrics `l` and depth, and merges it into the tile.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn shade_fragment<V, FS>(
+    t: &TriSetup,
+    interp: &Interp<V>,
+    tile: &mut TileMut<'_>,
+    state: &PipelineState,
+    fs: &FS,
+    enc: Srgb8Encoder,
+    counts: &mut TileCounts,
+    x: u32,
+    y: u32,
+    [l0, l1, l2]: [f32; 3],
+    depth: f32,
+) where
+    V: Affine,
+    FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
+{
+    let i = in_tile(x, y);
     let varyings = match state.interpolation {
         Interpolation::Perspective => {
             let q0 = l0 * t.inv_w[0];
