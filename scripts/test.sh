@@ -36,6 +36,10 @@ else
 fi
 # Mesa's device-select layer complains without a runtime dir; it is noise.
 export NODEVICE_SELECT=1
+# Property tests use a fixed seed so that a run is reproducible; set
+# PROPTEST_RNG_SEED to explore other inputs (failures are saved to
+# tests/*.proptest-regressions and replayed on every run).
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261213}"
 
 step "toolchain"
 cargo --version

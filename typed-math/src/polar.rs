@@ -80,7 +80,8 @@ impl<F> Polar<F> {
     pub fn from_cartesian(v: Vec2<F>) -> Self {
         // `+ 0.0` maps -0.0 to +0.0: atan2(+0, +0) = 0 and atan2(+0, x < 0)
         // = +π, which gives the documented zero vector and range.
-        let az = Angle::atan2(v.y() + 0.0, v.x() + 0.0);
+        // A tiny negative y with x < 0 rounds atan2 to exactly -π: report +π.
+        let az = wrap_azimuth(Angle::atan2(v.y() + 0.0, v.x() + 0.0));
         Self::new(v.length(), az)
     }
     /// The same vector with a non-negative `r` and the azimuth in

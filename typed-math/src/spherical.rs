@@ -116,7 +116,8 @@ impl<F> Spherical<F> {
         let h = math::sqrt(x * x + z * z);
         // atan2 rather than asin(y / r): accurate near the poles, and no
         // division by a zero length.
-        Self::new(v.length(), Angle::atan2(x, z), Angle::atan2(y, h))
+        let az = crate::polar::wrap_azimuth(Angle::atan2(x, z));
+        Self::new(v.length(), az, Angle::atan2(y, h))
     }
     /// The same vector with a non-negative `r`, elevation in [-90°, 90°]
     /// and azimuth in (-180°, 180°], the ranges
