@@ -139,13 +139,14 @@ impl SoftBackend {
                 .clone();
             let material = &instance.material;
             let state = PipelineState::from_raster(material.raster_state());
+            let stage = shading::VertexStage::new(uniforms);
             let texture = material.texture.as_deref();
             let s = self.raster.draw(
                 target,
                 &state,
                 &vertices,
                 instance.mesh.indices(),
-                |v| shading::vertex(uniforms, v),
+                |v| stage.run(v),
                 |f| {
                     Some(shading::fragment(
                         material.shading,

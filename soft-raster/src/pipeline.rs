@@ -139,29 +139,21 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     {
         check_indices(indices, vertices.len(), 3)?;
         // A clone of the handle: a panicking shader cannot lose the pool.
-        match self.pool.clone() {
-            Some(pool) => {
-                let result = pool.install(|| {
-                    self.draw_inner(
-                        target,
-                        state,
-                        vertices,
-                        indices,
-                        &vertex_shader,
-                        &fragment_shader,
-                    )
-                });
-                Ok(result)
-            }
-            None => Ok(self.draw_inner(
+        let pool = self.pool.clone();
+        let mut run = || {
+            self.draw_inner(
                 target,
                 state,
                 vertices,
                 indices,
                 &vertex_shader,
                 &fragment_shader,
-            )),
-        }
+            )
+        };
+        Ok(match pool {
+            Some(pool) => pool.install(run),
+            None => run(),
+        })
     }
 
     /// Draws indexed line segments (two indices each) into `target`, with

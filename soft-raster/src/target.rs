@@ -207,40 +207,38 @@ impl Target {
             let (x0, y0) = ((t as u32 % tx) * TILE, (t as u32 / tx) * TILE);
             (x0, y0, (x0 + TILE).min(w), (y0 + TILE).min(h))
         };
-        let depth = self.depth.chunks_mut(TILE_PIXELS);
+        fn split<'a>(
+            colors: impl Iterator<Item = ColorTileMut<'a>>,
+            depth: &'a mut [f32],
+            rect: impl Fn(usize) -> (u32, u32, u32, u32),
+        ) -> Vec<TileMut<'a>> {
+            colors
+                .zip(depth.chunks_mut(TILE_PIXELS))
+                .enumerate()
+                .map(|(t, (color, depth))| {
+                    let (x0, y0, x1, y1) = rect(t);
+                    TileMut {
+                        x0,
+                        y0,
+                        x1,
+                        y1,
+                        color,
+                        depth,
+                    }
+                })
+                .collect()
+        }
         match &mut self.color {
-            ColorTiles::Srgb8(px) => px
-                .chunks_mut(TILE_PIXELS)
-                .zip(depth)
-                .enumerate()
-                .map(|(t, (c, d))| {
-                    let (x0, y0, x1, y1) = rect(t);
-                    TileMut {
-                        x0,
-                        y0,
-                        x1,
-                        y1,
-                        color: ColorTileMut::Srgb8(c),
-                        depth: d,
-                    }
-                })
-                .collect(),
-            ColorTiles::Linear(px) => px
-                .chunks_mut(TILE_PIXELS)
-                .zip(depth)
-                .enumerate()
-                .map(|(t, (c, d))| {
-                    let (x0, y0, x1, y1) = rect(t);
-                    TileMut {
-                        x0,
-                        y0,
-                        x1,
-                        y1,
-                        color: ColorTileMut::Linear(c),
-                        depth: d,
-                    }
-                })
-                .collect(),
+            ColorTiles::Srgb8(px) => split(
+                px.chunks_mut(TILE_PIXELS).map(ColorTileMut::Srgb8),
+                &mut self.depth,
+                rect,
+            ),
+            ColorTiles::Linear(px) => split(
+                px.chunks_mut(TILE_PIXELS).map(ColorTileMut::Linear),
+                &mut self.depth,
+                rect,
+            ),
         }
     }
 }

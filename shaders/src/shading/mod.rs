@@ -24,7 +24,8 @@ pub mod textured;
 pub mod unlit;
 
 use typed_math::{
-    Affine, ClipPoint, Color, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3, World,
+    Affine, ClipPoint, Color, LinearRgba, Model, Normal3, NormalMatrix, Point2, Point3, Vec2, Vec3,
+    World,
 };
 
 use crate::Uv;
@@ -110,17 +111,42 @@ impl Affine for Varyings {
     }
 }
 
-/// The vertex stage shared by every model (WGSL `vs_main`).
+/// The vertex stage shared by every model (WGSL `vs_main`) for one
+/// instance, with the normal matrix unpacked from its padded uniform
+/// layout once rather than per vertex.
+#[derive(Clone, Copy, Debug)]
+pub struct VertexStage<'a> {
+    instance: &'a InstanceUniforms,
+    normal_matrix: NormalMatrix<Model, World>,
+}
+
+impl<'a> VertexStage<'a> {
+    /// The vertex stage of `instance`.
+    pub fn new(instance: &'a InstanceUniforms) -> Self {
+        Self {
+            instance,
+            normal_matrix: instance.normal_matrix.to_normal_matrix(),
+        }
+    }
+
+    /// Runs the stage on one vertex.
+    #[inline]
+    pub fn run(&self, v: &Vertex) -> (ClipPoint, Varyings) {
+        let clip = self.instance.model_to_clip * v.position;
+        let varyings = Varyings {
+            world_position: self.instance.model_to_world * v.position,
+            world_normal: self.normal_matrix * v.normal,
+            uv: v.uv,
+            color: v.color,
+        };
+        (clip, varyings)
+    }
+}
+
+/// The vertex stage for a single vertex (see [`VertexStage`] for many).
 #[inline]
 pub fn vertex(instance: &InstanceUniforms, v: &Vertex) -> (ClipPoint, Varyings) {
-    let clip = instance.model_to_clip * v.position;
-    let varyings = Varyings {
-        world_position: instance.model_to_world * v.position,
-        world_normal: instance.normal_matrix.to_normal_matrix() * v.normal,
-        uv: v.uv,
-        color: v.color,
-    };
-    (clip, varyings)
+    VertexStage::new(instance).run(v)
 }
 
 /// The fragment stage of `shading` (WGSL `fs_main` of that model): the
