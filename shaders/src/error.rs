@@ -210,10 +210,18 @@ pub enum SceneError {
         /// Instance number.
         instance: usize,
     },
-    /// A textured material without a texture.
-    MissingTexture {
+    /// A material whose texture count differs from what its program binds
+    /// (for example [`Shading::Textured`](crate::Shading::Textured) without
+    /// a texture).
+    TextureCount {
         /// Instance number.
         instance: usize,
+        /// The program's name.
+        program: &'static str,
+        /// Textures the program binds.
+        expected: usize,
+        /// Textures the material has.
+        got: usize,
     },
 }
 
@@ -255,10 +263,15 @@ impl fmt::Display for SceneError {
                 f,
                 "instance {instance} has a material with a NaN, infinite or negative colour or shininess"
             ),
-            Self::MissingTexture { instance } => {
+            Self::TextureCount {
+                instance,
+                program,
+                expected,
+                got,
+            } => {
                 write!(
                     f,
-                    "instance {instance} uses textured shading but its material has no texture"
+                    "instance {instance}: program `{program}` binds {expected} texture(s) but its material has {got}"
                 )
             }
         }

@@ -10,6 +10,7 @@ use typed_math::{
 use crate::error::SceneError;
 use crate::layout::GpuNormalMatrix;
 use crate::mesh::Mesh;
+use crate::program::{DynProgram, Erased, Program};
 use crate::texture::Texture;
 use crate::uniforms::{
     FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
@@ -298,21 +299,44 @@ impl Blend {
     }
 }
 
-/// The surface properties of an instance.
-#[derive(Clone, Debug)]
+/// The surface properties of an instance: the shader [`Program`] that
+/// draws it with its uniform block and textures, the standard material
+/// inputs the built-in models read (base colour, specular, shininess), and
+/// the blend mode.
+///
+/// Built-in models come from [`Material::new`] and [`Material::textured`],
+/// user programs (see [`writing_shaders`](crate::writing_shaders)) from
+/// [`Material::custom`].
+#[derive(Clone)]
 pub struct Material {
-    /// The shading model.
-    pub shading: Shading,
+    program: Arc<dyn DynProgram>,
+    builtin: Option<Shading>,
+    params: Arc<[u8]>,
     /// Base colour (linear, straight alpha).
     pub base_color: Color<LinearRgba>,
     /// Specular colour for Blinn–Phong.
     pub specular: Color<LinearRgb>,
     /// Blinn–Phong exponent.
     pub shininess: f32,
-    /// Albedo texture for [`Shading::Textured`].
-    pub texture: Option<Arc<Texture>>,
+    /// The program's textures, in its binding order (the albedo texture for
+    /// [`Shading::Textured`]).
+    pub textures: Vec<Arc<Texture>>,
     /// Blending with what is already drawn.
     pub blend: Blend,
+}
+
+impl std::fmt::Debug for Material {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Material")
+            .field("program", &self.program.name())
+            .field("params", &self.params.len())
+            .field("base_color", &self.base_color)
+            .field("specular", &self.specular)
+            .field("shininess", &self.shininess)
+            .field("textures", &self.textures)
+            .field("blend", &self.blend)
+            .finish()
+    }
 }
 
 impl Material {
@@ -320,20 +344,51 @@ impl Material {
     /// elsewhere (white specular, shininess 32, no texture, no blending).
     pub fn new(shading: Shading, color: Color<LinearRgba>) -> Self {
         Self {
-            shading,
+            program: shading.program(),
+            builtin: Some(shading),
+            params: Arc::from(&[][..]),
             base_color: color,
             specular: Color::<LinearRgb>::WHITE,
             shininess: 32.0,
-            texture: None,
+            textures: Vec::new(),
             blend: Blend::Replace,
         }
     }
     /// A textured material.
     pub fn textured(texture: Arc<Texture>) -> Self {
+        Self::new(Shading::Textured, Color::<LinearRgba>::WHITE).with_texture(texture)
+    }
+    /// A material drawn by the user program `P` with uniform block `params`
+    /// (white base colour, no textures, no blending; add textures with
+    /// [`with_texture`](Material::with_texture)).
+    pub fn custom<P: Program>(params: P::Params) -> Self {
         Self {
-            texture: Some(texture),
-            ..Self::new(Shading::Textured, Color::<LinearRgba>::WHITE)
+            program: Erased::<P>::shared(),
+            builtin: None,
+            params: Arc::from(bytemuck::bytes_of(&params)),
+            base_color: Color::<LinearRgba>::WHITE,
+            specular: Color::<LinearRgb>::WHITE,
+            shininess: 32.0,
+            textures: Vec::new(),
+            blend: Blend::Replace,
         }
+    }
+    /// The built-in model, if this material uses one.
+    pub fn shading(&self) -> Option<Shading> {
+        self.builtin
+    }
+    /// The program that draws this material.
+    pub fn program(&self) -> &Arc<dyn DynProgram> {
+        &self.program
+    }
+    /// The bytes of the program's uniform block.
+    pub fn params_bytes(&self) -> &[u8] {
+        &self.params
+    }
+    /// The same material with `texture` bound after the textures it has.
+    pub fn with_texture(mut self, texture: Arc<Texture>) -> Self {
+        self.textures.push(texture);
+        self
     }
     /// Finite, non-negative colours and shininess.
     fn is_valid(&self) -> bool {
@@ -341,6 +396,7 @@ impl Material {
         self.base_color.to_array().into_iter().all(ok)
             && self.specular.to_array().into_iter().all(ok)
             && ok(self.shininess)
+            && self.params.len() == self.program.params_size()
     }
     /// How this material is drawn: back faces culled, counter-clockwise
     /// front faces, depth test `Less`, depth written unless blended. Both
@@ -457,8 +513,17 @@ impl Scene {
             if !inst.material.is_valid() {
                 return Err(SceneError::InvalidMaterial { instance: i });
             }
-            if inst.material.shading == Shading::Textured && inst.material.texture.is_none() {
-                return Err(SceneError::MissingTexture { instance: i });
+            let (expected, got) = (
+                inst.material.program.texture_count(),
+                inst.material.textures.len(),
+            );
+            if got != expected {
+                return Err(SceneError::TextureCount {
+                    instance: i,
+                    program: inst.material.program.name(),
+                    expected,
+                    got,
+                });
             }
         }
         Ok(())

@@ -4,7 +4,10 @@
 
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 use shaders::layout::{VertexLayout, WgslStruct};
-use shaders::shading::wgsl_source;
+/// The assembled WGSL module of a built-in model.
+fn wgsl_source(shading: Shading) -> String {
+    shading.program().wgsl()
+}
 use shaders::{FrameUniforms, InstanceUniforms, LightUniform, Shading, Vertex};
 
 fn parse_and_validate(source: &str) -> Result<naga::Module, String> {
@@ -163,7 +166,7 @@ fn hand_written_wgsl_referring_to_a_missing_field_fails_validation() {
 
 #[test]
 fn generated_declarations_are_what_the_shaders_see() {
-    let decl = shaders::shading::wgsl_declarations();
+    let decl = shaders::program::wgsl_declarations();
     assert!(
         decl.contains("struct InstanceUniforms {\n    model_to_clip: mat4x4<f32>,"),
         "{decl}"

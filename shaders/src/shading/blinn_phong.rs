@@ -2,7 +2,7 @@
 
 use typed_math::{Color, LinearRgba};
 
-use super::Varyings;
+use super::SurfaceVaryings as Varyings;
 use super::lighting::{light_surface, unit_normal};
 use crate::uniforms::{FrameUniforms, InstanceUniforms};
 
@@ -23,3 +23,11 @@ pub fn fragment(
         + instance.specular * light.specular;
     rgb.with_alpha(albedo.a())
 }
+
+super::builtin_program!(
+    blinn_phong,
+    "blinn_phong",
+    &[],
+    WGSL,
+    |frame, instance, textures, v, input| fragment(frame, instance, v)
+);

@@ -1,6 +1,6 @@
 // Blinn-Phong: Lambert + specular × Σ radiance · max(n·h, 0)^shininess.
-@fragment
-fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+
+fn blinn_phong_fragment(in: SurfaceVaryings, input: FragmentInput) -> vec4<f32> {
     let albedo = instance.base_color * in.color;
     let n = safe_normalize(in.world_normal);
     let light = light_surface(in.world_position, n, true);

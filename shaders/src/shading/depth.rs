@@ -10,3 +10,11 @@ pub const WGSL: &str = include_str!("depth.wgsl");
 pub fn fragment(depth: f32) -> Color<LinearRgba> {
     Color::<LinearRgba>::new(depth, depth, depth, 1.0)
 }
+
+super::builtin_program!(
+    depth,
+    "depth",
+    &[],
+    WGSL,
+    |frame, instance, textures, v, input| fragment(input.depth)
+);

@@ -2,7 +2,7 @@
 
 use typed_math::{Color, LinearRgba};
 
-use super::Varyings;
+use super::SurfaceVaryings as Varyings;
 use super::lighting::{light_surface, unit_normal};
 use crate::uniforms::{FrameUniforms, InstanceUniforms};
 
@@ -21,3 +21,11 @@ pub fn fragment(
     let light = light_surface(frame, instance, v.world_position, n, false);
     (albedo.without_alpha() * (frame.ambient + light.diffuse)).with_alpha(albedo.a())
 }
+
+super::builtin_program!(
+    lambert,
+    "lambert",
+    &[],
+    WGSL,
+    |frame, instance, textures, v, input| fragment(frame, instance, v)
+);

@@ -37,77 +37,18 @@ use crate::uniforms::{
     Vertex,
 };
 
-/// What the vertex stage hands to the fragment stage, interpolated across
-/// the triangle (the WGSL `VertexOutput` minus the position).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Varyings {
-    /// Surface position in world space.
-    pub world_position: Point3<World>,
-    /// Interpolated (not yet normalized) world-space normal.
-    pub world_normal: Normal3<World>,
-    /// Texture coordinates.
-    pub uv: Point2<Uv>,
-    /// Vertex colour.
-    pub color: Color<LinearRgba>,
-}
-
-/// The difference of two [`Varyings`]: what interpolation scales and adds.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct VaryingsDelta {
-    world_position: Vec3<World>,
-    world_normal: Normal3<World>,
-    uv: Vec2<Uv>,
-    color: Color<LinearRgba>,
-}
-
-impl typed_math::Linear for VaryingsDelta {
-    const ZERO: Self = Self {
-        world_position: Vec3::ZERO,
-        world_normal: Normal3::new(0.0, 0.0, 0.0),
-        uv: Vec2::ZERO,
-        color: Color::<LinearRgba>::TRANSPARENT,
-    };
-    #[inline(always)]
-    fn add(self, o: Self) -> Self {
-        Self {
-            world_position: self.world_position + o.world_position,
-            world_normal: self.world_normal + o.world_normal,
-            uv: self.uv + o.uv,
-            color: self.color + o.color,
-        }
-    }
-    #[inline(always)]
-    fn scale(self, s: f32) -> Self {
-        Self {
-            world_position: self.world_position * s,
-            world_normal: self.world_normal * s,
-            uv: self.uv * s,
-            color: self.color * s,
-        }
-    }
-}
-
-/// Positions and texture coordinates are affine, so varyings are too:
-/// rasterizers interpolate them with `lerp` / `barycentric`.
-impl Affine for Varyings {
-    type Diff = VaryingsDelta;
-    #[inline(always)]
-    fn diff(self, o: Self) -> VaryingsDelta {
-        VaryingsDelta {
-            world_position: self.world_position - o.world_position,
-            world_normal: self.world_normal - o.world_normal,
-            uv: self.uv - o.uv,
-            color: self.color - o.color,
-        }
-    }
-    #[inline(always)]
-    fn offset(self, d: VaryingsDelta) -> Self {
-        Self {
-            world_position: self.world_position + d.world_position,
-            world_normal: self.world_normal + d.world_normal,
-            uv: self.uv + d.uv,
-            color: self.color + d.color,
-        }
+crate::varyings! {
+    /// What the standard vertex stage hands to the built-in fragment
+    /// stages, interpolated across the triangle.
+    pub struct SurfaceVaryings {
+        /// Surface position in world space.
+        pub world_position: Point3<World>,
+        /// Interpolated (not yet normalized) world-space normal.
+        pub world_normal: Normal3<World>,
+        /// Texture coordinates.
+        pub uv: Point2<Uv>,
+        /// Vertex colour.
+        pub color: Color<LinearRgba>,
     }
 }
 
@@ -131,9 +72,9 @@ impl<'a> VertexStage<'a> {
 
     /// Runs the stage on one vertex.
     #[inline]
-    pub fn run(&self, v: &Vertex) -> (ClipPoint, Varyings) {
+    pub fn run(&self, v: &Vertex) -> (ClipPoint, SurfaceVaryings) {
         let clip = self.instance.model_to_clip * v.position;
-        let varyings = Varyings {
+        let varyings = SurfaceVaryings {
             world_position: self.instance.model_to_world * v.position,
             world_normal: self.normal_matrix * v.normal,
             uv: v.uv,
@@ -145,67 +86,87 @@ impl<'a> VertexStage<'a> {
 
 /// The vertex stage for a single vertex (see [`VertexStage`] for many).
 #[inline]
-pub fn vertex(instance: &InstanceUniforms, v: &Vertex) -> (ClipPoint, Varyings) {
+pub fn vertex(instance: &InstanceUniforms, v: &Vertex) -> (ClipPoint, SurfaceVaryings) {
     VertexStage::new(instance).run(v)
 }
 
-/// The fragment stage of `shading` (WGSL `fs_main` of that model): the
-/// linear colour of a fragment at framebuffer depth `depth`.
-///
-/// `texture` is used by [`Shading::Textured`] only; without one (which
-/// [`Scene::validate`](crate::Scene::validate) rejects before any backend
-/// runs) the CPU samples opaque white.
-#[inline]
-pub fn fragment(
-    shading: Shading,
-    frame: &FrameUniforms,
-    instance: &InstanceUniforms,
-    texture: Option<&Texture>,
-    v: &Varyings,
-    depth: f32,
-) -> Color<LinearRgba> {
-    match shading {
-        Shading::Unlit => unlit::fragment(instance, v),
-        Shading::Lambert => lambert::fragment(frame, instance, v),
-        Shading::BlinnPhong => blinn_phong::fragment(frame, instance, v),
-        Shading::Textured => {
-            let texel = texture.map_or(Color::<LinearRgba>::WHITE, |t| t.sample(v.uv));
-            textured::fragment(frame, instance, texel, v)
+/// Shared WGSL of the temporary hand-written built-ins (replaced by the
+/// `shader!` translation).
+const SURFACE_VERTEX_WGSL: &str = "fn surface_vertex(v: Vertex) -> VertexResult {
+    var varyings: SurfaceVaryings;
+    varyings.world_position = (instance.model_to_world * vec4<f32>(v.position, 1.0)).xyz;
+    varyings.world_normal = instance.normal_matrix * v.normal;
+    varyings.uv = v.uv;
+    varyings.color = v.color;
+    return VertexResult(instance.model_to_clip * vec4<f32>(v.position, 1.0), varyings);
+}
+";
+const LIGHTING_WGSL: &str = include_str!("lighting_tmp.wgsl");
+
+macro_rules! builtin_program {
+    ($module:ident, $name:literal, $textures:expr, $wgsl:expr, |$frame:ident, $instance:ident, $textures_arg:ident, $v:ident, $input:ident| $body:expr) => {
+        /// The built-in program.
+        pub struct Shader;
+        impl crate::program::Program for Shader {
+            type Params = crate::program::NoParams;
+            type Varyings = super::SurfaceVaryings;
+            const NAME: &'static str = $name;
+            const TEXTURES: &'static [&'static str] = $textures;
+            const VERTEX_FN: &'static str = "surface_vertex";
+            const FRAGMENT_FN: &'static str = concat!(stringify!($module), "_fragment");
+            const FRAGMENT_TAKES_INPUT: bool = true;
+            fn wgsl_functions() -> Vec<&'static str> {
+                vec![super::SURFACE_VERTEX_WGSL, super::LIGHTING_WGSL, $wgsl]
+            }
+            fn wgsl_structs() -> Vec<String> {
+                Vec::new()
+            }
+            #[inline(always)]
+            fn vertex(
+                _frame: &crate::FrameUniforms,
+                instance: &crate::InstanceUniforms,
+                _params: &crate::program::NoParams,
+                v: &crate::Vertex,
+            ) -> (typed_math::ClipPoint, super::SurfaceVaryings) {
+                super::vertex(instance, v)
+            }
+            #[inline(always)]
+            #[allow(unused_variables)]
+            fn fragment(
+                $frame: &crate::FrameUniforms,
+                $instance: &crate::InstanceUniforms,
+                _params: &crate::program::NoParams,
+                $textures_arg: &[std::sync::Arc<crate::Texture>],
+                $v: &super::SurfaceVaryings,
+                $input: &crate::program::FragmentInput,
+            ) -> typed_math::Color<typed_math::LinearRgba> {
+                $body
+            }
         }
-        Shading::Normals => normals::fragment(v),
-        Shading::Depth => depth::fragment(depth),
-    }
-}
-
-/// The complete WGSL module of a shading model: generated declarations,
-/// the shared vertex stage and lighting, and the model's fragment stage.
-pub fn wgsl_source(shading: Shading) -> String {
-    let model = match shading {
-        Shading::Unlit => unlit::WGSL,
-        Shading::Lambert => lambert::WGSL,
-        Shading::BlinnPhong => blinn_phong::WGSL,
-        Shading::Textured => textured::WGSL,
-        Shading::Normals => normals::WGSL,
-        Shading::Depth => depth::WGSL,
     };
-    format!(
-        "{}\n{}\n{model}",
-        wgsl_declarations(),
-        include_str!("common.wgsl")
-    )
 }
+pub(crate) use builtin_program;
 
-/// The generated part of every shader: constants and the shared structs,
-/// from the Rust declarations.
-pub fn wgsl_declarations() -> String {
-    format!(
-        "// Generated from shaders/src/uniforms.rs; do not edit by hand.\n\
-         const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\n\
-         const LIGHT_DIRECTIONAL: u32 = {LIGHT_DIRECTIONAL}u;\n\
-         const LIGHT_POINT: u32 = {LIGHT_POINT}u;\n\n{}\n{}\n{}\n{}",
-        Vertex::declaration(),
-        LightUniform::declaration(),
-        FrameUniforms::declaration(),
-        InstanceUniforms::declaration(),
-    )
+impl Shading {
+    /// The program of this built-in model.
+    pub fn program(self) -> std::sync::Arc<dyn crate::program::DynProgram> {
+        use crate::program::Erased;
+        use std::sync::{Arc, LazyLock};
+        type Shared = LazyLock<Arc<dyn crate::program::DynProgram>>;
+        static UNLIT: Shared = LazyLock::new(Erased::<unlit::Shader>::shared);
+        static LAMBERT: Shared = LazyLock::new(Erased::<lambert::Shader>::shared);
+        static BLINN_PHONG: Shared = LazyLock::new(Erased::<blinn_phong::Shader>::shared);
+        static TEXTURED: Shared = LazyLock::new(Erased::<textured::Shader>::shared);
+        static NORMALS: Shared = LazyLock::new(Erased::<normals::Shader>::shared);
+        static DEPTH: Shared = LazyLock::new(Erased::<depth::Shader>::shared);
+        let program: &Shared = match self {
+            Shading::Unlit => &UNLIT,
+            Shading::Lambert => &LAMBERT,
+            Shading::BlinnPhong => &BLINN_PHONG,
+            Shading::Textured => &TEXTURED,
+            Shading::Normals => &NORMALS,
+            Shading::Depth => &DEPTH,
+        };
+        Arc::clone(program)
+    }
 }

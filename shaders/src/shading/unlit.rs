@@ -2,7 +2,7 @@
 
 use typed_math::{Color, LinearRgba};
 
-use super::Varyings;
+use super::SurfaceVaryings as Varyings;
 use crate::uniforms::InstanceUniforms;
 
 /// The WGSL fragment stage.
@@ -13,3 +13,11 @@ pub const WGSL: &str = include_str!("unlit.wgsl");
 pub fn fragment(instance: &InstanceUniforms, v: &Varyings) -> Color<LinearRgba> {
     instance.base_color * v.color
 }
+
+super::builtin_program!(
+    unlit,
+    "unlit",
+    &[],
+    WGSL,
+    |frame, instance, textures, v, input| fragment(instance, v)
+);

@@ -1,5 +1,5 @@
 // Unlit: base colour × vertex colour.
-@fragment
-fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
+
+fn unlit_fragment(in: SurfaceVaryings, input: FragmentInput) -> vec4<f32> {
     return instance.base_color * in.color;
 }

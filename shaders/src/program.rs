@@ -1,0 +1,463 @@
+//! Shader programs written once: the [`Program`] trait that `#[shader]`
+//! modules implement, the type-erased [`DynProgram`] the backends drive,
+//! and the WGSL module assembled around a program's translated functions.
+//!
+//! A program's vertex and fragment stages are Rust functions over
+//! typed-math types. The CPU backend calls them natively: its rasterizer
+//! carries the varyings as a fixed [`VaryingBlock`] of `f32` lanes and calls
+//! the fragment stage once per batch of fragments (a row span of a tile), so
+//! the only dynamic dispatch is per draw and per batch, never per fragment;
+//! inside a batch the calls are static and inline. The GPU backend gets the
+//! WGSL that [`Program::wgsl`] assembles: the shared declarations and
+//! bindings, the translation of the program's functions (and of the shader
+//! libraries it uses), and generated entry points that copy the varyings
+//! through the inter-stage interface.
+
+use std::any::TypeId;
+use std::fmt::Write as _;
+use std::sync::Arc;
+
+use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
+
+use crate::layout::{WgslMember, WgslStruct, WgslType};
+use crate::texture::Texture;
+use crate::uniforms::{
+    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
+    Vertex,
+};
+
+/// Most `f32` lanes a program's varyings may occupy (64 bytes, four WGSL
+/// inter-stage locations' worth of `vec4`s).
+pub const MAX_VARYING_FLOATS: usize = 16;
+
+/// Largest uniform block a material may have, in bytes; also the stride of
+/// material blocks in the GPU backend's uniform buffer.
+pub const MAX_PARAMS_SIZE: usize = 256;
+
+/// Most textures a program may bind.
+pub const MAX_TEXTURES: usize = 4;
+
+/// What a fragment stage may know about its fragment besides the varyings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FragmentInput {
+    /// The pixel centre in framebuffer pixels (origin top-left, +y down).
+    pub position: Point2<Screen>,
+    /// The fragment's depth in [0, 1], the value the depth test uses.
+    pub depth: f32,
+    /// Whether the triangle faces the camera.
+    pub front_facing: bool,
+}
+
+/// The material uniform block of a program: a `Pod` struct with a WGSL
+/// declaration (see [`wgsl_struct!`](crate::wgsl_struct)), or [`NoParams`].
+pub trait Params: WgslStruct + Send + Sync {}
+impl<T: WgslStruct + Send + Sync> Params for T {}
+
+/// The parameter block of a program that has none: it binds nothing.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct NoParams;
+
+impl WgslType for NoParams {
+    fn wgsl_type() -> String {
+        "NoParams".to_owned()
+    }
+}
+impl WgslStruct for NoParams {
+    const NAME: &'static str = "NoParams";
+    fn members() -> Vec<WgslMember> {
+        Vec::new()
+    }
+    fn declaration() -> String {
+        String::new()
+    }
+}
+
+/// The values a vertex stage hands to the fragment stage, interpolated
+/// across each triangle. Declare them with [`varyings!`](crate::varyings):
+/// every field is an interpolable typed-math value (points, vectors,
+/// normals, linear colours, `f32`), at most [`MAX_VARYING_FLOATS`] lanes.
+pub trait Varyings: WgslStruct + Send + Sync {
+    /// The value with its lanes in a block (the rest zero).
+    #[inline(always)]
+    fn to_block(&self) -> VaryingBlock {
+        let mut block = VaryingBlock::ZERO;
+        let bytes = bytemuck::bytes_of(self);
+        bytemuck::bytes_of_mut(&mut block)[..bytes.len()].copy_from_slice(bytes);
+        block
+    }
+    /// The value whose lanes `block` holds.
+    #[inline(always)]
+    fn from_block(block: &VaryingBlock) -> Self {
+        bytemuck::pod_read_unaligned(&bytemuck::bytes_of(block)[..size_of::<Self>()])
+    }
+}
+
+/// Varyings as the CPU rasterizer interpolates them: [`MAX_VARYING_FLOATS`]
+/// `f32` lanes, added and scaled lane by lane. The lane-wise operations are
+/// those of the typed fields they hold (`Point3 - Point3`, `Vec3 * f32`, …),
+/// so interpolating a block gives the same bits as interpolating the typed
+/// struct.
+#[repr(C, align(16))]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct VaryingBlock(pub [glam::Vec4; MAX_VARYING_FLOATS / 4]);
+
+impl VaryingBlock {
+    /// All lanes zero.
+    pub const ZERO: Self = Self([glam::Vec4::ZERO; MAX_VARYING_FLOATS / 4]);
+}
+
+impl Linear for VaryingBlock {
+    const ZERO: Self = VaryingBlock::ZERO;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Self(core::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+    #[inline(always)]
+    fn scale(self, s: f32) -> Self {
+        Self(self.0.map(|v| v * s))
+    }
+}
+
+impl Affine for VaryingBlock {
+    type Diff = VaryingBlock;
+    #[inline(always)]
+    fn diff(self, o: Self) -> Self {
+        Self(core::array::from_fn(|i| self.0[i] - o.0[i]))
+    }
+    #[inline(always)]
+    fn offset(self, d: Self) -> Self {
+        Self(core::array::from_fn(|i| self.0[i] + d.0[i]))
+    }
+}
+
+/// A shader program: a vertex and a fragment stage over typed-math values,
+/// its material uniform block and its textures. Implemented by the
+/// `#[shader]` attribute on a module (see the [`writing_shaders`](crate::writing_shaders)
+/// page); both backends render any implementation unchanged.
+pub trait Program: Send + Sync + 'static {
+    /// The material's uniform block ([`NoParams`] for none).
+    type Params: Params;
+    /// What the vertex stage hands to the fragment stage.
+    type Varyings: Varyings;
+    /// A name for diagnostics and GPU labels.
+    const NAME: &'static str;
+    /// The names of the program's textures, in binding order.
+    const TEXTURES: &'static [&'static str];
+    /// The name of the WGSL function translated from the vertex stage.
+    const VERTEX_FN: &'static str;
+    /// The name of the WGSL function translated from the fragment stage.
+    const FRAGMENT_FN: &'static str;
+    /// Whether the fragment stage takes a [`FragmentInput`] after the varyings.
+    const FRAGMENT_TAKES_INPUT: bool;
+
+    /// The translated WGSL functions, those of the libraries the program
+    /// uses first, each source once.
+    fn wgsl_functions() -> Vec<&'static str>;
+    /// The WGSL declarations of the structs the translated functions use
+    /// besides the shared ones (library structs such as `Lighting`).
+    fn wgsl_structs() -> Vec<String>;
+
+    /// The vertex stage.
+    fn vertex(
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &Self::Params,
+        vertex: &Vertex,
+    ) -> (ClipPoint, Self::Varyings);
+
+    /// The fragment stage: the linear colour of one fragment. `textures`
+    /// holds [`Self::TEXTURES`](Program::TEXTURES)`.len()` textures (the scene
+    /// checks the count before any backend runs).
+    fn fragment(
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &Self::Params,
+        textures: &[Arc<Texture>],
+        varyings: &Self::Varyings,
+        input: &FragmentInput,
+    ) -> Color<LinearRgba>;
+
+    /// The complete WGSL module: declarations, bindings, the translated
+    /// functions and the entry points `vs_main` and `fs_main`.
+    fn wgsl() -> String {
+        assemble_wgsl::<Self>()
+    }
+}
+
+/// A [`Program`] with its type erased, as a [`Material`](crate::Material)
+/// holds it and the backends drive it: one virtual call per draw for the
+/// vertex stage and one per batch of fragments.
+pub trait DynProgram: Send + Sync + 'static {
+    /// The `TypeId` of the program type (the GPU backend's cache key).
+    fn program_id(&self) -> TypeId;
+    /// [`Program::NAME`].
+    fn name(&self) -> &'static str;
+    /// [`Program::wgsl`].
+    fn wgsl(&self) -> String;
+    /// How many textures the program binds.
+    fn texture_count(&self) -> usize;
+    /// The size of the program's uniform block in bytes (0 for none).
+    fn params_size(&self) -> usize;
+    /// Runs the vertex stage on every vertex, appending to `out`. `params`
+    /// holds [`params_size`](DynProgram::params_size) bytes.
+    fn shade_vertices(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        vertices: &[Vertex],
+        out: &mut Vec<(ClipPoint, VaryingBlock)>,
+    );
+    /// Runs the fragment stage on a batch: `out[i]` gets the colour of the
+    /// fragment with `inputs[i]` and `varyings[i]` (the three slices have
+    /// the same length).
+    #[allow(clippy::too_many_arguments)]
+    fn shade_fragments(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        textures: &[Arc<Texture>],
+        inputs: &[FragmentInput],
+        varyings: &[VaryingBlock],
+        out: &mut [Color<LinearRgba>],
+    );
+}
+
+/// The [`DynProgram`] of `P`.
+pub struct Erased<P>(core::marker::PhantomData<fn() -> P>);
+
+impl<P: Program> Erased<P> {
+    /// The erased program, shared.
+    pub fn shared() -> Arc<dyn DynProgram> {
+        Arc::new(Erased::<P>(core::marker::PhantomData))
+    }
+}
+
+fn read_params<P: Program>(bytes: &[u8]) -> P::Params {
+    let size = size_of::<P::Params>();
+    if bytes.len() == size {
+        bytemuck::pod_read_unaligned(bytes)
+    } else {
+        // A `Material` always stores exactly `size` bytes; anything else is
+        // a zeroed block rather than a panic.
+        bytemuck::Zeroable::zeroed()
+    }
+}
+
+impl<P: Program> DynProgram for Erased<P> {
+    fn program_id(&self) -> TypeId {
+        TypeId::of::<P>()
+    }
+    fn name(&self) -> &'static str {
+        P::NAME
+    }
+    fn wgsl(&self) -> String {
+        P::wgsl()
+    }
+    fn texture_count(&self) -> usize {
+        P::TEXTURES.len()
+    }
+    fn params_size(&self) -> usize {
+        size_of::<P::Params>()
+    }
+    fn shade_vertices(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        vertices: &[Vertex],
+        out: &mut Vec<(ClipPoint, VaryingBlock)>,
+    ) {
+        let params = read_params::<P>(params);
+        out.extend(vertices.iter().map(|v| {
+            let (clip, varyings) = P::vertex(frame, instance, &params, v);
+            (clip, varyings.to_block())
+        }));
+    }
+    fn shade_fragments(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        textures: &[Arc<Texture>],
+        inputs: &[FragmentInput],
+        varyings: &[VaryingBlock],
+        out: &mut [Color<LinearRgba>],
+    ) {
+        if textures.len() < P::TEXTURES.len() {
+            // `Scene::validate` refuses such a material before any backend
+            // runs; never index out of bounds here.
+            out.fill(Color::<LinearRgba>::TRANSPARENT);
+            return;
+        }
+        let params = read_params::<P>(params);
+        for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
+            let v = P::Varyings::from_block(v);
+            *o = P::fragment(frame, instance, &params, textures, &v, input);
+        }
+    }
+}
+
+/// The generated part of every shader: constants and the shared structs,
+/// from the Rust declarations.
+pub fn wgsl_declarations() -> String {
+    format!(
+        "// Generated from the Rust declarations in shaders/src; do not edit.\n\
+         const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\n\
+         const LIGHT_DIRECTIONAL: u32 = {LIGHT_DIRECTIONAL}u;\n\
+         const LIGHT_POINT: u32 = {LIGHT_POINT}u;\n\n{}\n{}\n{}\n{}\n\
+         struct FragmentInput {{\n    position: vec2<f32>,\n    depth: f32,\n    front_facing: bool,\n}}\n",
+        Vertex::declaration(),
+        LightUniform::declaration(),
+        FrameUniforms::declaration(),
+        InstanceUniforms::declaration(),
+    )
+}
+
+/// The whole WGSL module of `P` (what [`Program::wgsl`] returns).
+pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
+    let mut s = wgsl_declarations();
+    let mut declared: Vec<String> = Vec::new();
+    let mut declare = |s: &mut String, decl: String| {
+        if !decl.is_empty() && !declared.contains(&decl) {
+            s.push_str(&decl);
+            s.push('\n');
+            declared.push(decl);
+        }
+    };
+    declare(&mut s, P::Params::declaration());
+    declare(&mut s, P::Varyings::declaration());
+    for decl in P::wgsl_structs() {
+        declare(&mut s, decl);
+    }
+    let varyings = P::Varyings::NAME;
+    let _ = writeln!(
+        s,
+        "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
+    );
+    s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");
+    s.push_str("@group(1) @binding(0) var<uniform> instance: InstanceUniforms;\n");
+    if size_of::<P::Params>() > 0 {
+        let _ = writeln!(
+            s,
+            "@group(1) @binding(1) var<uniform> material: {};",
+            P::Params::NAME
+        );
+    }
+    for (i, name) in P::TEXTURES.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "@group(2) @binding({}) var {name}: texture_2d<f32>;\n\
+             @group(2) @binding({}) var {name}_sampler: sampler;",
+            2 * i,
+            2 * i + 1
+        );
+    }
+    s.push('\n');
+    let mut sources: Vec<&str> = Vec::new();
+    for f in P::wgsl_functions() {
+        if !sources.contains(&f) {
+            sources.push(f);
+        }
+    }
+    for f in sources {
+        s.push_str(f);
+        s.push('\n');
+    }
+
+    // The inter-stage interface: the varyings' fields at consecutive
+    // locations (WGSL has no nested structs at stage boundaries).
+    let members = P::Varyings::members();
+    s.push_str("struct StageIo {\n    @builtin(position) clip_position: vec4<f32>,\n");
+    for (i, m) in members.iter().enumerate() {
+        let _ = writeln!(s, "    @location({i}) {}: {},", m.name, m.wgsl_type);
+    }
+    s.push_str("}\n\n@vertex\nfn vs_main(v: Vertex) -> StageIo {\n");
+    let _ = writeln!(s, "    let r = {}(v);", P::VERTEX_FN);
+    s.push_str("    var io: StageIo;\n    io.clip_position = r.clip;\n");
+    for m in &members {
+        let _ = writeln!(s, "    io.{0} = r.varyings.{0};", m.name);
+    }
+    s.push_str("    return io;\n}\n\n@fragment\n");
+    s.push_str(
+        "fn fs_main(io: StageIo, @builtin(front_facing) front_facing: bool) -> @location(0) vec4<f32> {\n",
+    );
+    let _ = writeln!(s, "    var v: {varyings};");
+    for m in &members {
+        let _ = writeln!(s, "    v.{0} = io.{0};", m.name);
+    }
+    if P::FRAGMENT_TAKES_INPUT {
+        s.push_str(
+            "    let input = FragmentInput(io.clip_position.xy, io.clip_position.z, front_facing);\n",
+        );
+        let _ = writeln!(s, "    return {}(v, input);\n}}", P::FRAGMENT_FN);
+    } else {
+        let _ = writeln!(s, "    return {}(v);\n}}", P::FRAGMENT_FN);
+    }
+    s
+}
+
+/// A value that may be a varyings field: made of `f32` lanes that
+/// interpolate lane by lane (points, vectors, normals, linear colours).
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` cannot be a varying",
+    label = "not interpolable lane by lane",
+    note = "varyings are points, vectors, normals, linear colours or `f32`; \
+            sRGB colours, integers, booleans and unit directions do not interpolate"
+)]
+pub trait Interpolable: WgslType {}
+
+impl Interpolable for f32 {}
+impl<F: 'static> Interpolable for typed_math::Point2<F> {}
+impl<F: 'static> Interpolable for typed_math::Point3<F> {}
+impl<F: 'static> Interpolable for typed_math::Vec3<F> {}
+impl<F: 'static> Interpolable for typed_math::Normal3<F> {}
+impl Interpolable for Color<typed_math::LinearRgb> {}
+impl Interpolable for Color<LinearRgba> {}
+
+/// Declares the varyings of a program: a `#[repr(C)]`, `Pod` struct with
+/// its WGSL declaration and a [`Varyings`] implementation. Every field must
+/// be [`Interpolable`], and all of them together at most
+/// [`MAX_VARYING_FLOATS`] lanes; both are checked at compile time.
+///
+/// ```
+/// use typed_math::{Normal3, Point3, World};
+/// shaders::varyings! {
+///     /// What a lit surface needs.
+///     pub struct Surface {
+///         pub world_position: Point3<World>,
+///         pub world_normal: Normal3<World>,
+///     }
+/// }
+/// use shaders::layout::WgslStruct;
+/// assert!(Surface::declaration().contains("world_normal: vec3<f32>"));
+/// ```
+///
+/// A field that does not interpolate is an error:
+///
+/// ```compile_fail
+/// shaders::varyings! {
+///     /// Not varyings: an integer id.
+///     pub struct Bad { pub id: u32 }
+/// }
+/// ```
+#[macro_export]
+macro_rules! varyings {
+    ($(#[$meta:meta])* pub struct $name:ident {
+        $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
+    }) => {
+        $crate::__wgsl_struct!(false, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
+        impl $crate::program::Varyings for $name {}
+        const _: () = {
+            fn interpolable<T: $crate::program::Interpolable>() {}
+            #[allow(dead_code)]
+            fn fields() { $(interpolable::<$ty>();)* }
+            assert!(
+                core::mem::size_of::<$name>() <= 4 * $crate::program::MAX_VARYING_FLOATS,
+                concat!("the varyings `", stringify!($name), "` have more than MAX_VARYING_FLOATS lanes")
+            );
+        };
+    };
+}
