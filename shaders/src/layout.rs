@@ -126,6 +126,16 @@ impl<S, D> From<NormalMatrix<S, D>> for GpuNormalMatrix<S, D> {
 }
 
 impl<S, D> GpuNormalMatrix<S, D> {
+    /// `n` in the destination frame: the columns scaled by `n`'s
+    /// components and summed, as glam's `Mat3 * Vec3` does (the same bits as
+    /// unpacking the matrix first, without the unpacking).
+    #[inline(always)]
+    pub fn transform_normal(&self, n: Normal3<S>) -> Normal3<D> {
+        let [c0, c1, c2] = self.columns.map(|[x, y, z, _]| glam::Vec3::new(x, y, z));
+        let v = n.to_glam();
+        Normal3::from_glam(c0 * v.x + c1 * v.y + c2 * v.z)
+    }
+
     /// The matrix back in its typed CPU form (what the CPU shaders use).
     pub fn to_normal_matrix(&self) -> NormalMatrix<S, D> {
         let c = self.columns.map(|[x, y, z, _]| glam::Vec3::new(x, y, z));

@@ -8,6 +8,13 @@
 //! [`layout`]).
 #![warn(missing_docs)]
 
+// `shader!` expands to `::shaders::` paths, here too.
+extern crate self as shaders;
+
+pub use shader_macros::shader;
+/// typed-math, re-exported for the code `shader!` generates.
+pub use typed_math;
+
 pub mod backend;
 pub mod error;
 mod id;
@@ -17,6 +24,7 @@ pub mod mesh;
 pub mod program;
 pub mod raster_state;
 pub mod scene;
+pub mod shader_ops;
 pub mod shading;
 pub mod texture;
 pub mod uniforms;

@@ -319,7 +319,13 @@ pub fn wgsl_declarations() -> String {
 /// The whole WGSL module of `P` (what [`Program::wgsl`] returns).
 pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
     let mut s = wgsl_declarations();
-    let mut declared: Vec<String> = Vec::new();
+    let mut declared: Vec<String> = [
+        Vertex::declaration(),
+        LightUniform::declaration(),
+        FrameUniforms::declaration(),
+        InstanceUniforms::declaration(),
+    ]
+    .into();
     let mut declare = |s: &mut String, decl: String| {
         if !decl.is_empty() && !declared.contains(&decl) {
             s.push_str(&decl);

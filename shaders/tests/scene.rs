@@ -430,20 +430,40 @@ fn singular_or_non_finite_transforms_are_invalid() {
 }
 
 #[test]
-fn textured_material_without_texture_is_missing_texture() {
+fn a_texture_count_other_than_the_program_binds_is_an_error() {
     let mut s = scene();
     let mut inst = instance(quad(), Mat4::IDENTITY);
     inst.material = Material::new(Shading::Textured, Color::<LinearRgba>::WHITE);
     s.add(inst);
     let e = s.validate().unwrap_err();
-    assert_eq!(e, SceneError::MissingTexture { instance: 2 });
-    assert!(e.to_string().contains("instance 2"), "{e}");
+    assert_eq!(
+        e,
+        SceneError::TextureCount {
+            instance: 2,
+            program: "shaders::shading::textured",
+            expected: 1,
+            got: 0
+        }
+    );
+    assert!(
+        e.to_string().contains("instance 2") && e.to_string().contains("binds 1 texture"),
+        "{e}"
+    );
     // With the texture it validates.
-    s.instances[2].material.texture = Some(texture());
+    s.instances[2].material.textures.push(texture());
     assert_eq!(s.validate(), Ok(()));
-    // A texture on an untextured material is simply unused.
-    s.instances[1].material.texture = Some(texture());
-    assert_eq!(s.validate(), Ok(()));
+    // A texture on a material whose program binds none is refused too: it
+    // would silently be ignored.
+    s.instances[1].material.textures.push(texture());
+    assert!(matches!(
+        s.validate(),
+        Err(SceneError::TextureCount {
+            instance: 1,
+            expected: 0,
+            got: 1,
+            ..
+        })
+    ));
 }
 
 #[test]
@@ -455,12 +475,14 @@ fn material_constructors() {
     assert_eq!(m.base_color, Color::<LinearRgba>::new(0.1, 0.2, 0.3, 0.4));
     assert_eq!(m.specular, Color::<LinearRgb>::WHITE);
     assert_eq!(m.shininess, 32.0);
-    assert!(m.texture.is_none());
+    assert!(m.textures.is_empty());
+    assert_eq!(m.shading(), Some(Shading::BlinnPhong));
     assert_eq!(m.blend, shaders::Blend::Replace);
     let t = texture();
     let m = Material::textured(t.clone()).with_blend(shaders::Blend::AlphaOver);
-    assert_eq!(m.shading, Shading::Textured);
-    assert_eq!(m.texture.as_ref().unwrap().id(), t.id());
+    assert_eq!(m.shading(), Some(Shading::Textured));
+    assert_eq!(m.textures.len(), 1);
+    assert_eq!(m.textures[0].id(), t.id());
     assert_eq!(m.blend, shaders::Blend::AlphaOver);
 }
 
@@ -933,13 +955,15 @@ fn invalid_materials_are_rejected() {
     let broken = [
         Material::new(Shading::Lambert, linear_rgba(f32::NAN, 0.0, 0.0, 1.0)),
         Material::new(Shading::Lambert, linear_rgba(-0.5, 0.0, 0.0, 1.0)),
-        Material {
-            specular: linear_rgb(f32::INFINITY, 0.0, 0.0),
-            ..Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0))
+        {
+            let mut m = Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0));
+            m.specular = linear_rgb(f32::INFINITY, 0.0, 0.0);
+            m
         },
-        Material {
-            shininess: -1.0,
-            ..Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0))
+        {
+            let mut m = Material::new(Shading::BlinnPhong, linear_rgba(1.0, 1.0, 1.0, 1.0));
+            m.shininess = -1.0;
+            m
         },
     ];
     for material in broken {

@@ -1,8 +1,12 @@
 //! The CPU shading functions against values computed by hand.
 
 use shaders::layout::GpuNormalMatrix;
-use shaders::shading::{self, Varyings, lighting};
+use std::sync::Arc;
+
+use shaders::program::Varyings as _;
+use shaders::shading::{SurfaceVaryings as Varyings, lighting, surface};
 use shaders::uniforms::{LIGHT_DIRECTIONAL, LIGHT_POINT};
+use shaders::{FragmentInput, Texture, VaryingBlock};
 use shaders::{FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, Shading, Uv, Vertex};
 use typed_math::{
     Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Vec3, World, barycentric,
@@ -68,6 +72,29 @@ fn varyings(normal: Normal3<World>) -> Varyings {
     }
 }
 
+/// The fragment stage of a built-in model through the erased program
+/// interface the backends use.
+fn fragment(
+    shading: Shading,
+    f: &FrameUniforms,
+    inst: &InstanceUniforms,
+    texture: Option<&Texture>,
+    v: &Varyings,
+    depth: f32,
+) -> Color<LinearRgba> {
+    let textures: Vec<Arc<Texture>> = texture.map(|t| Arc::new(t.clone())).into_iter().collect();
+    let input = FragmentInput {
+        position: Point2::new(0.5, 0.5),
+        depth,
+        front_facing: true,
+    };
+    let mut out = [Color::<LinearRgba>::TRANSPARENT];
+    shading
+        .program()
+        .shade_fragments(f, inst, &[], &textures, &[input], &[v.to_block()], &mut out);
+    out[0]
+}
+
 fn grey(v: f32) -> Color<LinearRgba> {
     Color::<LinearRgba>::new(v, v, v, 1.0)
 }
@@ -95,7 +122,7 @@ fn vertex_stage_transforms_position_and_normal() {
         uv: Point2::new(0.5, 0.5),
         color: grey(0.5),
     };
-    let (clip, out) = shading::vertex(&inst, &v);
+    let (clip, out) = surface::surface_vertex(&inst, v);
     // World position (1, 0, -3): w = 3 (distance), x = 1 (cot 45° = 1).
     assert!(
         out.world_position
@@ -118,7 +145,7 @@ fn unlit_multiplies_base_and_vertex_colour() {
     v.color = Color::<LinearRgba>::new(1.0, 0.5, 0.5, 1.0);
     let f = frame(Point3::ORIGIN, 0.0, &[]);
     assert_color(
-        shading::fragment(Shading::Unlit, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Unlit, &f, &inst, None, &v, 0.5),
         [0.5, 0.125, 0.5, 0.5],
     );
 }
@@ -134,20 +161,20 @@ fn lambert_directional_light() {
     // Facing the light: 0.5 · (0.1 + 2 · 1) = 1.05.
     let up = varyings(Normal3::new(0.0, 3.0, 0.0)); // not unit: the shader normalizes
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &up, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &up, 0.5),
         [1.05, 1.05, 1.05, 0.75],
     );
     // Tilted 60°: n·l = cos 60° = 0.5 → 0.5 · (0.1 + 1) = 0.55.
     let (s, c) = degs(60.0).sin_cos();
     let tilted = varyings(Normal3::new(s, c, 0.0));
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &tilted, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &tilted, 0.5),
         [0.55, 0.55, 0.55, 0.75],
     );
     // Facing away: only ambient, 0.5 · 0.1.
     let down = varyings(Normal3::new(0.0, -1.0, 0.0));
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &down, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &down, 0.5),
         [0.05, 0.05, 0.05, 0.75],
     );
 }
@@ -163,7 +190,7 @@ fn point_light_falls_off_as_one_over_one_plus_d_squared() {
     );
     let v = varyings(Normal3::new(0.0, 1.0, 0.0));
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
         [1.0, 1.0, 1.0, 1.0],
     );
     // Light 1 above and 1 to the side: d² = 2, radiance 5/3, n·l = cos 45°.
@@ -174,7 +201,7 @@ fn point_light_falls_off_as_one_over_one_plus_d_squared() {
     );
     let e = 5.0 / 3.0 * core::f32::consts::FRAC_1_SQRT_2;
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
         [e, e, e, 1.0],
     );
 }
@@ -190,14 +217,14 @@ fn several_lights_add_up() {
     // n = +y sees only the first light fully; the second is perpendicular.
     let v = varyings(Normal3::new(0.0, 1.0, 0.0));
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
         [0.5, 0.5, 0.5, 1.0],
     );
     // n = (1, 1, 0)/√2: 1 · cos 45° + 0.5 · cos 45°.
     let v = varyings(Normal3::new(1.0, 1.0, 0.0));
     let e = 0.5 * 1.5 * core::f32::consts::FRAC_1_SQRT_2;
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
         [e, e, e, 1.0],
     );
 }
@@ -213,7 +240,7 @@ fn blinn_phong_highlight() {
         &[directional(Vec3::Y, 1.0)],
     );
     assert_color(
-        shading::fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
+        fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
         [1.5, 1.5, 1.5, 1.0],
     );
     // Eye at 45°: h is 22.5° off n, specular = cos(22.5°)^32 ≈ 0.0794.
@@ -226,7 +253,7 @@ fn blinn_phong_highlight() {
     assert!((spec - 0.0794).abs() < 1e-3);
     let e = 0.5 + spec;
     assert_color(
-        shading::fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
+        fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
         [e, e, e, 1.0],
     );
     // Light below the surface: no diffuse and no highlight.
@@ -236,7 +263,7 @@ fn blinn_phong_highlight() {
         &[directional(-Vec3::Y, 1.0)],
     );
     assert_color(
-        shading::fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
+        fragment(Shading::BlinnPhong, &f, &inst, None, &v, 0.5),
         [0.0, 0.0, 0.0, 1.0],
     );
 }
@@ -255,7 +282,7 @@ fn textured_multiplies_texel_base_and_vertex_colour_then_lights() {
     let v = varyings(Normal3::new(0.0, 1.0, 0.0));
     let g = typed_math::srgb8_decode(188); // ≈ 0.5029
     assert_color(
-        shading::fragment(Shading::Textured, &f, &inst, Some(&tex), &v, 0.5),
+        fragment(Shading::Textured, &f, &inst, Some(&tex), &v, 0.5),
         [0.5, g, 0.0, 1.0],
     );
 }
@@ -266,11 +293,11 @@ fn debug_views() {
     let f = frame(Point3::ORIGIN, 0.0, &[]);
     let v = varyings(Normal3::new(0.0, 0.0, 2.0));
     assert_color(
-        shading::fragment(Shading::Normals, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Normals, &f, &inst, None, &v, 0.5),
         [0.5, 0.5, 1.0, 1.0],
     );
     assert_color(
-        shading::fragment(Shading::Depth, &f, &inst, None, &v, 0.25),
+        fragment(Shading::Depth, &f, &inst, None, &v, 0.25),
         [0.25, 0.25, 0.25, 1.0],
     );
 }
@@ -286,12 +313,12 @@ fn a_vanished_normal_gives_ambient_only_never_nan() {
     let v = varyings(Normal3::new(0.0, 0.0, 0.0));
     for shading in [Shading::Lambert, Shading::BlinnPhong] {
         assert_color(
-            shading::fragment(shading, &f, &inst, None, &v, 0.5),
+            fragment(shading, &f, &inst, None, &v, 0.5),
             [0.2, 0.2, 0.2, 1.0],
         );
     }
     assert_color(
-        shading::fragment(Shading::Normals, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Normals, &f, &inst, None, &v, 0.5),
         [0.5, 0.5, 0.5, 1.0],
     );
     assert_eq!(lighting::safe_normalize(Vec3::ZERO), Vec3::ZERO);
@@ -309,36 +336,47 @@ fn light_count_is_clamped_to_the_array() {
     let v = varyings(Normal3::new(0.0, 1.0, 0.0));
     let e = 0.125 * MAX_LIGHTS as f32;
     assert_color(
-        shading::fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
+        fragment(Shading::Lambert, &f, &inst, None, &v, 0.5),
         [e, e, e, 1.0],
     );
 }
 
 #[test]
-fn varyings_interpolate_affinely() {
+fn varying_blocks_interpolate_like_the_typed_fields() {
     let a = Varyings {
-        world_position: Point3::new(0.0, 0.0, 0.0),
+        world_position: Point3::new(0.1, 0.2, 0.3),
         world_normal: Normal3::new(0.0, 1.0, 0.0),
         uv: Point2::<Uv>::new(0.0, 0.0),
         color: grey(0.0),
     };
     let b = Varyings {
-        world_position: Point3::new(3.0, 0.0, 0.0),
-        uv: Point2::new(1.0, 0.0),
+        world_position: Point3::new(3.0, 0.7, -1.0),
+        uv: Point2::new(1.0, 0.25),
         color: grey(1.0),
         ..a
     };
     let c = Varyings {
-        world_position: Point3::new(0.0, 3.0, 0.0),
+        world_position: Point3::new(0.0, 3.0, 0.9),
+        world_normal: Normal3::new(0.3, 0.1, 0.7),
         uv: Point2::new(0.0, 1.0),
         ..a
     };
-    let m = barycentric(a, b, c, 1.0 / 3.0, 1.0 / 3.0);
+    let (u, w) = (0.3, 0.45);
+    let block: VaryingBlock = barycentric(a.to_block(), b.to_block(), c.to_block(), u, w);
+    let m = Varyings::from_block(&block);
+    // The same lane-wise operations as on the typed fields: the same bits.
+    assert_eq!(
+        m.world_position,
+        barycentric(a.world_position, b.world_position, c.world_position, u, w)
+    );
+    assert_eq!(
+        m.world_normal,
+        barycentric(a.world_normal, b.world_normal, c.world_normal, u, w)
+    );
+    assert_eq!(m.uv, barycentric(a.uv, b.uv, c.uv, u, w));
+    assert_eq!(m.color, barycentric(a.color, b.color, c.color, u, w));
     assert!(
         m.world_position
-            .abs_diff_eq(Point3::new(1.0, 1.0, 0.0), EPS)
+            .abs_diff_eq(Point3::new(0.925, 1.61, 0.18), 1e-5)
     );
-    assert!(m.uv.abs_diff_eq(Point2::new(1.0 / 3.0, 1.0 / 3.0), EPS));
-    assert!(m.color.abs_diff_eq(grey(1.0 / 3.0).with_alpha(1.0), EPS));
-    assert!(m.world_normal.abs_diff_eq(Normal3::new(0.0, 1.0, 0.0), EPS));
 }

@@ -1,20 +1,21 @@
 //! Debug view: the fragment's depth in [0, 1] (near = black) as grey.
 
-use typed_math::{Color, LinearRgba};
+crate::shader! {
+    #![uses(super::surface)]
+    use typed_math::{ClipPoint, Color, LinearRgba};
+    use super::surface::{surface_vertex, SurfaceVaryings};
+    use crate::program::FragmentInput;
+    use crate::{InstanceUniforms, Vertex};
 
-/// The WGSL fragment stage.
-pub const WGSL: &str = include_str!("depth.wgsl");
+    /// The standard vertex stage.
+    #[vertex]
+    pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+        surface_vertex(instance, v)
+    }
 
-/// The CPU fragment stage, given the fragment's framebuffer depth.
-#[inline]
-pub fn fragment(depth: f32) -> Color<LinearRgba> {
-    Color::<LinearRgba>::new(depth, depth, depth, 1.0)
+    /// The fragment depth as grey.
+    #[fragment]
+    pub fn fragment(_v: SurfaceVaryings, input: FragmentInput) -> Color<LinearRgba> {
+        Color::<LinearRgba>::new(input.depth, input.depth, input.depth, 1.0)
+    }
 }
-
-super::builtin_program!(
-    depth,
-    "depth",
-    &[],
-    WGSL,
-    |frame, instance, textures, v, input| fragment(input.depth)
-);

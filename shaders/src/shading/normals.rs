@@ -1,24 +1,22 @@
 //! Debug view: the unit world-space normal as a colour, n · 0.5 + 0.5.
 
-use typed_math::{Color, LinearRgba};
+crate::shader! {
+    #![uses(super::surface, super::lighting)]
+    use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba};
+    use super::surface::{surface_vertex, SurfaceVaryings};
+    use super::lighting::unit_normal;
+    use crate::{InstanceUniforms, Vertex};
 
-use super::SurfaceVaryings as Varyings;
-use super::lighting::unit_normal;
+    /// The standard vertex stage.
+    #[vertex]
+    pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+        surface_vertex(instance, v)
+    }
 
-/// The WGSL fragment stage.
-pub const WGSL: &str = include_str!("normals.wgsl");
-
-/// The CPU fragment stage.
-#[inline]
-pub fn fragment(v: &Varyings) -> Color<LinearRgba> {
-    let n = unit_normal(v.world_normal).to_glam() * 0.5 + glam::Vec3::splat(0.5);
-    Color::<LinearRgba>::new(n.x, n.y, n.z, 1.0)
+    /// The unit normal mapped to [0, 1] per channel.
+    #[fragment]
+    pub fn fragment(v: SurfaceVaryings) -> Color<LinearRgba> {
+        let n = unit_normal(v.world_normal) * 0.5 + typed_math::Vec3::new(0.5, 0.5, 0.5);
+        Color::<LinearRgb>::new(n.x(), n.y(), n.z()).with_alpha(1.0)
+    }
 }
-
-super::builtin_program!(
-    normals,
-    "normals",
-    &[],
-    WGSL,
-    |frame, instance, textures, v, input| fragment(v)
-);

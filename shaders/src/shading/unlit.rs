@@ -1,23 +1,20 @@
 //! Unlit: base colour × vertex colour.
 
-use typed_math::{Color, LinearRgba};
+crate::shader! {
+    #![uses(super::surface)]
+    use typed_math::{ClipPoint, Color, LinearRgba};
+    use super::surface::{surface_vertex, SurfaceVaryings};
+    use crate::{InstanceUniforms, Vertex};
 
-use super::SurfaceVaryings as Varyings;
-use crate::uniforms::InstanceUniforms;
+    /// The standard vertex stage.
+    #[vertex]
+    pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+        surface_vertex(instance, v)
+    }
 
-/// The WGSL fragment stage.
-pub const WGSL: &str = include_str!("unlit.wgsl");
-
-/// The CPU fragment stage.
-#[inline]
-pub fn fragment(instance: &InstanceUniforms, v: &Varyings) -> Color<LinearRgba> {
-    instance.base_color * v.color
+    /// Base colour × vertex colour.
+    #[fragment]
+    pub fn fragment(instance: &InstanceUniforms, v: SurfaceVaryings) -> Color<LinearRgba> {
+        instance.base_color * v.color
+    }
 }
-
-super::builtin_program!(
-    unlit,
-    "unlit",
-    &[],
-    WGSL,
-    |frame, instance, textures, v, input| fragment(instance, v)
-);

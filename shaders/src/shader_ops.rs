@@ -1,0 +1,179 @@
+//! The operations of the shader subset whose WGSL form depends on the
+//! operand types, made explicit so that the `shader!` translation, which
+//! sees syntax, always emits valid WGSL:
+//!
+//! - `a * b` in a shader is checked by [`ShaderMul`]: products of scalars,
+//!   vectors, normals and linear colours (component-wise), `Mat4 * Mat4`
+//!   (composition) and `GpuNormalMatrix * Normal3`. A matrix applied to a
+//!   point or vector with `*` does not compile inside a shader;
+//! - [`MatrixOps::transform_point`], [`MatrixOps::transform_vector`] and
+//!   [`Projection::project`] apply a `Mat4` (w = 1, w = 0, and to clip space).
+//!
+//! All of them compile to the same code as the typed-math operators they
+//! call.
+
+use core::ops::Mul;
+
+use typed_math::{AffineFrame, Clip, ClipPoint, Color, LinearRgb, LinearRgba, Mat4, Transform};
+use typed_math::{Dir3, Normal3, Point2, Point3, Vec2, Vec3};
+
+use crate::layout::GpuNormalMatrix;
+
+/// Values whose `*` is component-wise (or scalar) in WGSL as in Rust.
+pub trait Componentwise {}
+impl Componentwise for f32 {}
+impl Componentwise for u32 {}
+impl Componentwise for i32 {}
+impl<F> Componentwise for Vec2<F> {}
+impl<F> Componentwise for Vec3<F> {}
+impl<F> Componentwise for Point2<F> {}
+impl<F> Componentwise for Point3<F> {}
+impl<F> Componentwise for Normal3<F> {}
+impl<F> Componentwise for Dir3<F> {}
+impl Componentwise for Color<LinearRgb> {}
+impl Componentwise for Color<LinearRgba> {}
+
+/// A product a shader may compute with `*`.
+#[diagnostic::on_unimplemented(
+    message = "`{Self} * {Rhs}` is not supported in shaders",
+    label = "no WGSL product for these operand types",
+    note = "apply a `Mat4` to a point with `m.transform_point(p)`, to a vector with \
+            `m.transform_vector(v)`, and project a point with `m.project(p)`",
+    note = "`*` in shaders multiplies scalars, vectors, normals and linear colours component-wise, \
+            composes `Mat4`s, and applies a `GpuNormalMatrix` to a `Normal3`"
+)]
+pub trait ShaderMul<Rhs> {
+    /// The product's type.
+    type Output;
+    /// The product.
+    fn mul(self, rhs: Rhs) -> Self::Output;
+}
+
+impl<A: Componentwise + Mul<B>, B: Componentwise> ShaderMul<B> for A {
+    type Output = <A as Mul<B>>::Output;
+    #[inline(always)]
+    fn mul(self, rhs: B) -> Self::Output {
+        self * rhs
+    }
+}
+
+impl<R, S, D> ShaderMul<Mat4<R, S>> for Mat4<S, D>
+where
+    Mat4<S, D>: Mul<Mat4<R, S>>,
+{
+    type Output = <Mat4<S, D> as Mul<Mat4<R, S>>>::Output;
+    #[inline(always)]
+    fn mul(self, rhs: Mat4<R, S>) -> Self::Output {
+        self * rhs
+    }
+}
+
+impl<S, D> ShaderMul<Normal3<S>> for GpuNormalMatrix<S, D> {
+    type Output = Normal3<D>;
+    #[inline(always)]
+    fn mul(self, n: Normal3<S>) -> Normal3<D> {
+        self.transform_normal(n)
+    }
+}
+
+/// `a * b` as a shader computes it (what `shader!` turns `*` into).
+#[inline(always)]
+pub fn mul<A: ShaderMul<B>, B>(a: A, b: B) -> A::Output {
+    a.mul(b)
+}
+
+/// Applying an affine `Mat4` in a shader.
+pub trait MatrixOps<S, D> {
+    /// The point `p` (w = 1) in the destination frame.
+    fn transform_point(self, p: Point3<S>) -> Point3<D>;
+    /// The vector `v` (w = 0) in the destination frame.
+    fn transform_vector(self, v: Vec3<S>) -> Vec3<D>;
+}
+
+impl<S: AffineFrame, D: AffineFrame> MatrixOps<S, D> for Mat4<S, D> {
+    #[inline(always)]
+    fn transform_point(self, p: Point3<S>) -> Point3<D> {
+        self.transform(p)
+    }
+    #[inline(always)]
+    fn transform_vector(self, v: Vec3<S>) -> Vec3<D> {
+        self.transform(v)
+    }
+}
+
+/// Projecting with a `Mat4<S, Clip>` in a shader.
+pub trait Projection<S> {
+    /// The point `p` in homogeneous clip space.
+    fn project(self, p: Point3<S>) -> ClipPoint;
+}
+
+impl<S: AffineFrame> Projection<S> for Mat4<S, Clip> {
+    #[inline(always)]
+    fn project(self, p: Point3<S>) -> ClipPoint {
+        self.transform(p)
+    }
+}
+
+/// Component access in shaders (WGSL `.x`, `.y`, `.z`).
+pub trait Components {
+    /// The x component.
+    fn x(self) -> f32;
+    /// The y component.
+    fn y(self) -> f32;
+}
+
+/// The z component in shaders (WGSL `.z`).
+pub trait Components3: Components {
+    /// The z component.
+    fn z(self) -> f32;
+}
+
+macro_rules! components {
+    ($($ty:ident: $($c:ident)*;)*) => {$(
+        impl<F> Components for $ty<F> {
+            #[inline(always)]
+            fn x(self) -> f32 {
+                self.to_glam().x
+            }
+            #[inline(always)]
+            fn y(self) -> f32 {
+                self.to_glam().y
+            }
+        }
+        $(impl<F> Components3 for $ty<F> {
+            #[inline(always)]
+            fn $c(self) -> f32 {
+                self.to_glam().z
+            }
+        })*
+    )*};
+}
+
+components! {
+    Vec2: ;
+    Point2: ;
+    Vec3: z;
+    Point3: z;
+    Normal3: z;
+}
+
+/// A normal's components as a vector, for dot products with light
+/// directions in the same frame (WGSL: the same `vec3`).
+pub trait NormalToVec<F> {
+    /// The normal as a vector (not a transform: normals and vectors
+    /// transform differently, so convert after transforming).
+    fn to_vec(self) -> Vec3<F>;
+}
+
+impl<F> NormalToVec<F> for Normal3<F> {
+    #[inline(always)]
+    fn to_vec(self) -> Vec3<F> {
+        Vec3::from_glam(self.to_glam())
+    }
+}
+
+/// What shader modules import: the explicit matrix operations and
+/// component access.
+pub mod prelude {
+    pub use super::{Components, Components3, MatrixOps, NormalToVec, Projection};
+}
