@@ -57,22 +57,63 @@ impl<A: Componentwise + Mul<B>, B: Componentwise> ShaderMul<B> for A {
     }
 }
 
-impl<R, S, D> ShaderMul<Mat4<R, S>> for Mat4<S, D>
-where
-    Mat4<S, D>: Mul<Mat4<R, S>>,
-{
-    type Output = <Mat4<S, D> as Mul<Mat4<R, S>>>::Output;
+impl<S, D, T: MatrixOperand<S, D>> ShaderMul<T> for Mat4<S, D> {
+    type Output = T::Product;
     #[inline(always)]
-    fn mul(self, rhs: Mat4<R, S>) -> Self::Output {
-        self * rhs
+    fn mul(self, rhs: T) -> Self::Output {
+        rhs.premultiply(self)
     }
 }
 
-impl<S, D> ShaderMul<Normal3<S>> for GpuNormalMatrix<S, D> {
+/// What a shader may multiply a `Mat4<S, D>` by with `*`: another matrix.
+#[diagnostic::on_unimplemented(
+    message = "`Mat4<{S}, {D}> * {Self}` is not supported in shaders",
+    label = "`*` on a Mat4 in a shader composes matrices only",
+    note = "apply a `Mat4` to a point with `m.transform_point(p)`, to a vector with \
+            `m.transform_vector(v)`, and project a point with `m.project(p)`"
+)]
+pub trait MatrixOperand<S, D> {
+    /// The product's type.
+    type Product;
+    /// `m * self`.
+    fn premultiply(self, m: Mat4<S, D>) -> Self::Product;
+}
+
+impl<R, S, D> MatrixOperand<S, D> for Mat4<R, S>
+where
+    Mat4<S, D>: Mul<Mat4<R, S>>,
+{
+    type Product = <Mat4<S, D> as Mul<Mat4<R, S>>>::Output;
+    #[inline(always)]
+    fn premultiply(self, m: Mat4<S, D>) -> Self::Product {
+        m * self
+    }
+}
+
+impl<S, D, T: NormalOperand<S>> ShaderMul<T> for GpuNormalMatrix<S, D> {
     type Output = Normal3<D>;
     #[inline(always)]
-    fn mul(self, n: Normal3<S>) -> Normal3<D> {
-        self.transform_normal(n)
+    fn mul(self, n: T) -> Normal3<D> {
+        self.transform_normal(n.into_normal())
+    }
+}
+
+/// What a normal matrix applies to in a shader: normals of its source frame.
+#[diagnostic::on_unimplemented(
+    message = "a normal matrix from `{S}` cannot transform `{Self}`",
+    label = "normal matrices transform normals (`Normal3`) of their source frame",
+    note = "positions and vectors transform with the model matrix: `m.transform_point(p)`, \
+            `m.transform_vector(v)`"
+)]
+pub trait NormalOperand<S> {
+    /// The normal.
+    fn into_normal(self) -> Normal3<S>;
+}
+
+impl<S> NormalOperand<S> for Normal3<S> {
+    #[inline(always)]
+    fn into_normal(self) -> Normal3<S> {
+        self
     }
 }
 
