@@ -4,6 +4,7 @@
 #![warn(missing_docs)]
 
 pub mod camera;
+pub mod materials;
 pub mod metrics;
 pub mod scenes;
 

@@ -244,7 +244,10 @@ macro_rules! __wgsl_struct {
     }) => {
         $(#[$meta])*
         #[repr(C)]
-        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        #[derive(Clone, Copy, Debug, PartialEq, $crate::bytemuck::Pod, $crate::bytemuck::Zeroable)]
+        // The derives name bytemuck through this crate, so user crates need
+        // no bytemuck dependency of their own.
+        #[bytemuck(crate = "::shaders::bytemuck")]
         pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
 
         impl $crate::layout::WgslType for $name {

@@ -11,6 +11,8 @@
 // `shader!` expands to `::shaders::` paths, here too.
 extern crate self as shaders;
 
+/// bytemuck, re-exported for the code `wgsl_struct!` and `varyings!` generate.
+pub use bytemuck;
 pub use shader_macros::shader;
 /// typed-math, re-exported for the code `shader!` generates.
 pub use typed_math;

@@ -467,3 +467,16 @@ macro_rules! varyings {
         };
     };
 }
+
+/// Parses and validates a WGSL module with naga 30 (the version wgpu 30
+/// uses), the way a GPU backend will: `Err` holds naga's report, rendered
+/// against the source.
+#[cfg(feature = "validate")]
+pub fn validate_wgsl(source: &str) -> Result<naga::Module, String> {
+    use naga::valid::{Capabilities, ValidationFlags, Validator};
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    Validator::new(ValidationFlags::all(), Capabilities::default())
+        .validate(&module)
+        .map_err(|e| e.emit_to_string(source))?;
+    Ok(module)
+}

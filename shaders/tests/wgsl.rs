@@ -2,7 +2,6 @@
 //! uses), and every struct shared with the host has, as naga lays it out,
 //! exactly the Rust struct's field offsets and size.
 
-use naga::valid::{Capabilities, ValidationFlags, Validator};
 use shaders::layout::{VertexLayout, WgslStruct};
 /// The assembled WGSL module of a built-in model.
 fn wgsl_source(shading: Shading) -> String {
@@ -10,13 +9,7 @@ fn wgsl_source(shading: Shading) -> String {
 }
 use shaders::{FrameUniforms, InstanceUniforms, LightUniform, Shading, Vertex};
 
-fn parse_and_validate(source: &str) -> Result<naga::Module, String> {
-    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
-    Validator::new(ValidationFlags::all(), Capabilities::default())
-        .validate(&module)
-        .map_err(|e| e.emit_to_string(source))?;
-    Ok(module)
-}
+use shaders::program::validate_wgsl as parse_and_validate;
 
 fn module(shading: Shading) -> naga::Module {
     let source = wgsl_source(shading);

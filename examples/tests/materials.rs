@@ -1,0 +1,118 @@
+//! The user materials of `examples::materials`: their generated WGSL
+//! validates with naga, and the CPU backend draws them as the formulas say.
+//! (Both backends agreeing is checked by the cross-backend tests.)
+
+use examples::materials::{self, toon, wave, wood};
+use shaders::program::validate_wgsl;
+use shaders::{Backend, Program};
+
+#[test]
+fn the_generated_wgsl_of_every_user_material_validates() {
+    for (name, source) in [
+        ("toon", toon::Shader::wgsl()),
+        ("wood", wood::Shader::wgsl()),
+        ("wave", wave::Shader::wgsl()),
+    ] {
+        if let Err(e) = validate_wgsl(&source) {
+            panic!("{name}: invalid WGSL\n{e}\n{source}");
+        }
+    }
+    // The uniform block is bound where the vertex and fragment stages
+    // read it, and the wave's time reaches the vertex stage.
+    let wave_wgsl = wave::Shader::wgsl();
+    assert!(wave_wgsl.contains("@group(1) @binding(1) var<uniform> material: WaveParams;"));
+    assert!(wave_wgsl.contains("material.speed * material.time"));
+}
+
+fn covered(image: &shaders::Image, clear: [u8; 4]) -> usize {
+    image
+        .pixels()
+        .iter()
+        .filter(|p| p.to_array() != clear)
+        .count()
+}
+
+#[cfg(feature = "soft")]
+#[test]
+fn every_user_material_renders_on_the_cpu() {
+    let mut cpu = soft_raster::SoftBackend::new();
+    for name in materials::SCENES {
+        let scene = materials::scene(name, 96, 72, 0.75).unwrap().unwrap();
+        let clear = scene.clear_color.to_srgb8().to_array();
+        let image = cpu.render(&scene).unwrap();
+        let share = covered(&image, clear) as f64 / (96.0 * 72.0);
+        assert!(share > 0.2, "{name}: only {share:.3} of the image drawn");
+    }
+}
+
+#[cfg(feature = "soft")]
+#[test]
+fn the_wave_moves_with_its_time_uniform() {
+    let mut cpu = soft_raster::SoftBackend::new();
+    let at = |t| {
+        let scene = materials::scene("wave_material", 96, 72, t)
+            .unwrap()
+            .unwrap();
+        cpu.render(&scene).unwrap()
+    };
+    let (a, b, a_again) = (at(0.0), at(0.4), at(0.0));
+    assert_eq!(a.pixels(), a_again.pixels(), "same time, same image");
+    let changed = a
+        .pixels()
+        .iter()
+        .zip(b.pixels())
+        .filter(|(x, y)| x != y)
+        .count();
+    assert!(
+        changed > 500,
+        "only {changed} pixels changed between t = 0 and 0.4"
+    );
+}
+
+#[cfg(feature = "soft")]
+#[test]
+fn toon_shading_has_few_distinct_diffuse_levels() {
+    // Without a rim (power → ∞) a toon sphere lit by one white light shows
+    // at most `bands` + 1 distinct colours.
+    use std::sync::Arc;
+    use typed_math::{Dir3, Mat4, Point3, degs, linear_rgb, linear_rgba};
+    let camera = shaders::Camera::look_at(
+        Point3::new(0.0, 0.0, 3.0),
+        Point3::ORIGIN,
+        degs(45.0),
+        64,
+        64,
+    )
+    .unwrap();
+    let mut scene = shaders::Scene::new(camera);
+    scene.ambient = linear_rgb(0.0, 0.0, 0.0);
+    scene.add_light(shaders::Light::Directional {
+        direction: Dir3::NEG_Z,
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 1.0,
+    });
+    scene.add(shaders::Instance {
+        mesh: Arc::new(shaders::generate::uv_sphere(1.0, 48, 24).unwrap()),
+        transform: Mat4::IDENTITY,
+        material: shaders::Material::custom::<toon::Shader>(toon::ToonParams {
+            base: linear_rgba(1.0, 1.0, 1.0, 1.0),
+            rim_color: linear_rgb(0.0, 0.0, 0.0),
+            bands: 3.0,
+            rim_power: 1.0,
+            _pad0: 0.0,
+            _pad1: 0.0,
+            _pad2: 0.0,
+        }),
+    });
+    let image = soft_raster::SoftBackend::new().render(&scene).unwrap();
+    let mut colours: Vec<[u8; 4]> = image.pixels().iter().map(|p| p.to_array()).collect();
+    colours.sort();
+    colours.dedup();
+    // Background + levels 0, 1/3, 2/3 (and 1 at the exact centre).
+    assert!(
+        colours.len() <= 5,
+        "{} distinct colours: {colours:?}",
+        colours.len()
+    );
+    assert!(colours.len() >= 3, "{colours:?}");
+}
