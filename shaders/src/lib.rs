@@ -29,6 +29,7 @@ pub mod scene;
 pub mod shader_ops;
 pub mod shading;
 pub mod texture;
+pub mod writing_shaders;
 pub mod uniforms;
 
 pub use backend::Backend;
