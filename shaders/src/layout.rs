@@ -17,14 +17,23 @@ use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Normal3, NormalMatrix, Poin
 pub trait WgslType: bytemuck::Pod {
     /// The vertex attribute format of this type, if it can be one.
     const VERTEX_FORMAT: Option<VertexFormat> = None;
+    /// WGSL's `AlignOf` for this type.
+    const ALIGN: usize;
+    /// WGSL's `SizeOf` for this type.
+    const SIZE: usize;
+    /// Whether the type is a struct or an array (aligned to 16 bytes in the
+    /// uniform address space).
+    const COMPOSITE: bool = false;
     /// The WGSL type, e.g. `vec4<f32>`.
     fn wgsl_type() -> String;
 }
 
 macro_rules! wgsl_scalar_types {
-    ($($ty:ty => $wgsl:literal $(as $format:ident)?),* $(,)?) => {$(
+    ($($ty:ty => $wgsl:literal ($align:literal, $size:literal) $(as $format:ident)?),* $(,)?) => {$(
         impl WgslType for $ty {
             $(const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::$format);)?
+            const ALIGN: usize = $align;
+            const SIZE: usize = $size;
             fn wgsl_type() -> String {
                 $wgsl.to_owned()
             }
@@ -33,42 +42,52 @@ macro_rules! wgsl_scalar_types {
 }
 
 wgsl_scalar_types! {
-    f32 => "f32",
-    u32 => "u32",
-    i32 => "i32",
-    glam::Vec2 => "vec2<f32>" as Float32x2,
-    glam::Vec3 => "vec3<f32>" as Float32x3,
-    glam::Vec4 => "vec4<f32>" as Float32x4,
-    glam::Mat4 => "mat4x4<f32>",
-    Color<LinearRgb> => "vec3<f32>" as Float32x3,
-    Color<LinearRgba> => "vec4<f32>" as Float32x4,
+    f32 => "f32" (4, 4),
+    u32 => "u32" (4, 4),
+    i32 => "i32" (4, 4),
+    glam::Vec2 => "vec2<f32>" (8, 8) as Float32x2,
+    glam::Vec3 => "vec3<f32>" (16, 12) as Float32x3,
+    glam::Vec4 => "vec4<f32>" (16, 16) as Float32x4,
+    glam::Mat4 => "mat4x4<f32>" (16, 64),
+    Color<LinearRgb> => "vec3<f32>" (16, 12) as Float32x3,
+    Color<LinearRgba> => "vec4<f32>" (16, 16) as Float32x4,
 }
 
 impl<F: 'static> WgslType for Point2<F> {
     const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x2);
+    const ALIGN: usize = 8;
+    const SIZE: usize = 8;
     fn wgsl_type() -> String {
         "vec2<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Point3<F> {
     const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
+    const ALIGN: usize = 16;
+    const SIZE: usize = 12;
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Vec3<F> {
     const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
+    const ALIGN: usize = 16;
+    const SIZE: usize = 12;
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
 }
 impl<F: 'static> WgslType for Normal3<F> {
     const VERTEX_FORMAT: Option<VertexFormat> = Some(VertexFormat::Float32x3);
+    const ALIGN: usize = 16;
+    const SIZE: usize = 12;
     fn wgsl_type() -> String {
         "vec3<f32>".to_owned()
     }
 }
 impl<S: 'static, D: 'static> WgslType for Mat4<S, D> {
+    const ALIGN: usize = 16;
+    const SIZE: usize = 64;
     fn wgsl_type() -> String {
         "mat4x4<f32>".to_owned()
     }
@@ -77,6 +96,9 @@ impl<T: WgslType, const N: usize> WgslType for [T; N]
 where
     [T; N]: bytemuck::Pod,
 {
+    const ALIGN: usize = T::ALIGN;
+    const SIZE: usize = N * round_up(T::ALIGN, T::SIZE);
+    const COMPOSITE: bool = true;
     fn wgsl_type() -> String {
         format!("array<{}, {N}>", T::wgsl_type())
     }
@@ -144,9 +166,27 @@ impl<S, D> GpuNormalMatrix<S, D> {
 }
 
 impl<S: 'static, D: 'static> WgslType for GpuNormalMatrix<S, D> {
+    const ALIGN: usize = 16;
+    const SIZE: usize = 48;
     fn wgsl_type() -> String {
         "mat3x3<f32>".to_owned()
     }
+}
+
+/// `n` rounded up to a multiple of `align` (WGSL's `roundUp`).
+pub const fn round_up(align: usize, n: usize) -> usize {
+    n.div_ceil(align) * align
+}
+
+/// Where a member of type `T` starts in WGSL's uniform address space when
+/// the previous member ends at `end`: structs and arrays align to 16 there.
+pub const fn uniform_offset<T: WgslType>(end: usize) -> usize {
+    let align = if T::COMPOSITE {
+        round_up(16, T::ALIGN)
+    } else {
+        T::ALIGN
+    };
+    round_up(align, end)
 }
 
 /// One field of a shared struct as Rust lays it out.
@@ -191,7 +231,7 @@ pub trait WgslStruct: WgslType {
 #[macro_export]
 macro_rules! wgsl_struct {
     ($($item:tt)*) => {
-        $crate::__wgsl_struct!(false, $($item)*);
+        $crate::__wgsl_struct!(false, true, $($item)*);
     };
 }
 
@@ -222,7 +262,7 @@ macro_rules! wgsl_vertex {
     ($(#[$meta:meta])* pub struct $name:ident {
         $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
     }) => {
-        $crate::__wgsl_struct!(true, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
+        $crate::__wgsl_struct!(true, false, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
         impl $crate::layout::VertexLayout for $name {}
         // Every field must be a vertex attribute type: checked at compile time.
         const _: () = {$(
@@ -239,7 +279,7 @@ macro_rules! wgsl_vertex {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __wgsl_struct {
-    ($numbered:literal, $(#[$meta:meta])* pub struct $name:ident {
+    ($numbered:literal, $uniform:literal, $(#[$meta:meta])* pub struct $name:ident {
         $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
     }) => {
         $(#[$meta])*
@@ -251,10 +291,48 @@ macro_rules! __wgsl_struct {
         pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
 
         impl $crate::layout::WgslType for $name {
+            const ALIGN: usize = {
+                let mut align = 1;
+                $(if <$ty as $crate::layout::WgslType>::ALIGN > align {
+                    align = <$ty as $crate::layout::WgslType>::ALIGN;
+                })*
+                align
+            };
+            const SIZE: usize = {
+                let mut end = 0;
+                $(end = $crate::layout::uniform_offset::<$ty>(end) + <$ty as $crate::layout::WgslType>::SIZE;)*
+                $crate::layout::round_up(<Self as $crate::layout::WgslType>::ALIGN, end)
+            };
+            const COMPOSITE: bool = true;
             fn wgsl_type() -> String {
                 stringify!($name).to_owned()
             }
         }
+        // A uniform block must have WGSL's uniform layout: every field where
+        // WGSL puts it, and the same size, checked at compile time.
+        const _: () = if $uniform {
+            let mut end = 0;
+            $(
+                let offset = $crate::layout::uniform_offset::<$ty>(end);
+                assert!(
+                    offset == core::mem::offset_of!($name, $field),
+                    concat!(
+                        "field `", stringify!($field), "` of `", stringify!($name),
+                        "` is not where WGSL's uniform layout puts it: add explicit padding \
+                         fields before it (WGSL aligns vec3 and vec4 to 16 bytes, structs and arrays to 16)"
+                    )
+                );
+                end = offset + <$ty as $crate::layout::WgslType>::SIZE;
+            )*
+            assert!(
+                $crate::layout::round_up(<$name as $crate::layout::WgslType>::ALIGN, end)
+                    == core::mem::size_of::<$name>(),
+                concat!(
+                    "`", stringify!($name), "` has a different size in WGSL's uniform layout: \
+                     add explicit padding fields at its end to a multiple of its largest alignment"
+                )
+            );
+        };
         impl $crate::layout::WgslStruct for $name {
             const NAME: &'static str = stringify!($name);
             fn members() -> Vec<$crate::layout::WgslMember> {

@@ -29,8 +29,8 @@ pub mod scene;
 pub mod shader_ops;
 pub mod shading;
 pub mod texture;
-pub mod writing_shaders;
 pub mod uniforms;
+pub mod writing_shaders;
 
 pub use backend::Backend;
 pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError};

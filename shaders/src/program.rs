@@ -59,6 +59,8 @@ impl<T: WgslStruct + Send + Sync> Params for T {}
 pub struct NoParams;
 
 impl WgslType for NoParams {
+    const ALIGN: usize = 16;
+    const SIZE: usize = 0;
     fn wgsl_type() -> String {
         "NoParams".to_owned()
     }
@@ -454,7 +456,7 @@ macro_rules! varyings {
     ($(#[$meta:meta])* pub struct $name:ident {
         $($(#[$fmeta:meta])* pub $field:ident : $ty:ty),* $(,)?
     }) => {
-        $crate::__wgsl_struct!(false, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
+        $crate::__wgsl_struct!(false, false, $(#[$meta])* pub struct $name { $($(#[$fmeta])* pub $field: $ty),* });
         impl $crate::program::Varyings for $name {}
         const _: () = {
             fn interpolable<T: $crate::program::Interpolable>() {}

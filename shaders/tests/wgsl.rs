@@ -51,6 +51,13 @@ fn check_layout<T: WgslStruct>(module: &naga::Module) -> Result<(), String> {
             ));
         }
     }
+    if <T as shaders::layout::WgslType>::SIZE as u32 != span {
+        return Err(format!(
+            "{}: the compile-time WGSL layout says size {}, naga {span}",
+            T::NAME,
+            <T as shaders::layout::WgslType>::SIZE
+        ));
+    }
     if size_of::<T>() as u32 != span {
         return Err(format!(
             "{}: Rust size {}, WGSL size {span}",
@@ -123,7 +130,11 @@ fn vertex_attributes_match_the_vertex_stage_inputs() {
     assert_eq!(Vertex::stride(), 48);
 }
 
-shaders::wgsl_struct! {
+// `wgsl_struct!` refuses this layout at compile time (see
+// `tests/ui/misaligned_uniform.rs`); declared here without that check, it
+// shows that the naga comparison catches the same mistake independently.
+shaders::__wgsl_struct! {
+    false, false,
     /// A struct whose Rust layout (vec3 at offset 4) differs from WGSL's
     /// (vec3 aligned to 16): the check must catch it.
     pub struct Misaligned {

@@ -258,7 +258,10 @@ fn plain_struct(s: &syn::ItemStruct) -> syn::Result<Tokens> {
         quote!(#(#fattrs)* pub #fname: #fty)
     });
     Ok(quote! {
-        ::shaders::wgsl_struct! {
+        // Function-local in WGSL, never shared with the host: no uniform
+        // layout to match.
+        ::shaders::__wgsl_struct! {
+            false, false,
             #(#attrs)*
             pub struct #name { #(#fields),* }
         }
