@@ -35,7 +35,7 @@ pub mod writing_shaders;
 pub use backend::Backend;
 pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError};
 pub use image::Image;
-pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, smooth_normals};
+pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, save_obj, smooth_normals, write_obj};
 pub use program::{DynProgram, FragmentInput, NoParams, Program, VaryingBlock};
 pub use raster_state::{CullMode, DepthCompare, FrontFace, RasterState};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};

@@ -2,6 +2,7 @@
 
 pub mod generate;
 mod obj;
+mod obj_write;
 
 use typed_math::{Color, LinearRgba, Model, Normal3, Point2, Point3};
 
@@ -10,6 +11,7 @@ use crate::error::MeshError;
 use crate::uniforms::Vertex;
 
 pub use obj::{load_obj, parse_obj};
+pub use obj_write::{save_obj, write_obj};
 
 /// A process-unique identity of a mesh's contents, so that backends can
 /// upload a mesh once and reuse the GPU copy across frames. Cloning a mesh

@@ -740,3 +740,64 @@ fn obj_ignores_comments_materials_and_unknown_lines() {
     let m = parse_obj(&text).unwrap();
     assert_eq!(m.triangles().len(), 1);
 }
+
+/// The triangles of a mesh as corner attributes (position bits, normal and
+/// uv values), sorted, independent of how the vertices are numbered.
+type Corner = ([u32; 3], [f32; 5]);
+fn resolved_triangles(m: &shaders::Mesh) -> Vec<[Corner; 3]> {
+    let key = |i: u32| {
+        let i = i as usize;
+        let p = m.positions()[i].to_glam();
+        let n = m.normals()[i].to_glam();
+        let uv = m.uvs()[i];
+        (
+            [p.x, p.y, p.z].map(f32::to_bits),
+            [n.x, n.y, n.z, uv.x(), uv.y()],
+        )
+    };
+    let mut all: Vec<_> = m.triangles().iter().map(|t| t.map(key)).collect();
+    all.sort_by(|a, b| a.map(|c| c.0).cmp(&b.map(|c| c.0)));
+    all
+}
+
+#[test]
+fn obj_written_and_read_back_is_the_same_mesh() {
+    for mesh in [
+        shaders::generate::torus(1.0, 0.3, 24, 12).unwrap(),
+        shaders::generate::uv_sphere(0.7, 16, 8).unwrap(),
+        shaders::generate::cube(2.0).unwrap(),
+        shaders::parse_obj(include_str!("../assets/bunny.obj")).unwrap(),
+    ] {
+        let mut text = Vec::new();
+        shaders::write_obj(&mesh, &mut text).unwrap();
+        let back = shaders::parse_obj(std::str::from_utf8(&text).unwrap()).unwrap();
+        assert_eq!(back.triangles().len(), mesh.triangles().len());
+        let (a, b) = (resolved_triangles(&back), resolved_triangles(&mesh));
+        for (ta, tb) in a.iter().zip(&b) {
+            for (ca, cb) in ta.iter().zip(tb) {
+                // Positions bit for bit; normals within the reader's
+                // renormalization and uvs within the rounding of OBJ's v flip.
+                assert_eq!(ca.0, cb.0, "position differs");
+                assert!(
+                    ca.1.iter().zip(&cb.1).all(|(x, y)| (x - y).abs() <= 1e-6),
+                    "normal and uv {:?} read back as {:?}",
+                    cb.1,
+                    ca.1
+                );
+            }
+        }
+    }
+}
+#[test]
+fn save_obj_errors_name_the_path() {
+    let mesh = shaders::generate::cube(1.0).unwrap();
+    let e = shaders::save_obj(&mesh, "/nonexistent-dir/mesh.obj").unwrap_err();
+    assert!(e.to_string().contains("/nonexistent-dir/mesh.obj"), "{e}");
+    let dir = std::env::temp_dir().join(format!("typed3d-obj-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("cube.obj");
+    shaders::save_obj(&mesh, &path).unwrap();
+    let back = shaders::load_obj(&path).unwrap();
+    assert_eq!(back.triangles().len(), 12);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
