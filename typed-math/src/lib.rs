@@ -58,6 +58,9 @@ mod sphere;
 mod spline;
 mod triangle;
 
+#[cfg(feature = "rand")]
+pub mod random;
+
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
