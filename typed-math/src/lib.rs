@@ -61,6 +61,8 @@ mod triangle;
 #[cfg(feature = "rand")]
 pub mod random;
 
+pub mod glam_compat;
+
 pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
