@@ -210,6 +210,19 @@ pub enum SceneError {
         /// Instance number.
         instance: usize,
     },
+    /// A program that binds more textures than [`MAX_TEXTURES`](crate::program::MAX_TEXTURES)
+    /// or has a uniform block over [`MAX_PARAMS_SIZE`](crate::program::MAX_PARAMS_SIZE)
+    /// bytes (both backends refuse it alike).
+    ProgramTooLarge {
+        /// Instance number.
+        instance: usize,
+        /// The program's name.
+        program: &'static str,
+        /// Textures it binds.
+        textures: usize,
+        /// Size of its uniform block in bytes.
+        params_size: usize,
+    },
     /// A material whose texture count differs from what its program binds
     /// (for example [`Shading::Textured`](crate::Shading::Textured) without
     /// a texture).
@@ -262,6 +275,18 @@ impl fmt::Display for SceneError {
             Self::InvalidMaterial { instance } => write!(
                 f,
                 "instance {instance} has a material with a NaN, infinite or negative colour or shininess"
+            ),
+            Self::ProgramTooLarge {
+                instance,
+                program,
+                textures,
+                params_size,
+            } => write!(
+                f,
+                "instance {instance}: program `{program}` binds {textures} texture(s) and a \
+                 {params_size}-byte uniform block; the limits are {} textures and {} bytes",
+                crate::program::MAX_TEXTURES,
+                crate::program::MAX_PARAMS_SIZE
             ),
             Self::TextureCount {
                 instance,

@@ -28,6 +28,7 @@ pub mod raster_state;
 pub mod scene;
 pub mod shader_ops;
 pub mod shading;
+pub mod sprites;
 pub mod texture;
 pub mod uniforms;
 pub mod writing_shaders;

@@ -263,17 +263,21 @@ pub enum Shading {
     Normals,
     /// Fragment depth in [0, 1] as grey.
     Depth,
+    /// Unlit texture × base colour × vertex colour, for sprites (see
+    /// [`crate::sprites`]).
+    Sprite,
 }
 
 impl Shading {
     /// Every shading model, for iteration in tests and pipeline caches.
-    pub const ALL: [Shading; 6] = [
+    pub const ALL: [Shading; 7] = [
         Self::Unlit,
         Self::Lambert,
         Self::BlinnPhong,
         Self::Textured,
         Self::Normals,
         Self::Depth,
+        Self::Sprite,
     ];
 }
 
@@ -513,10 +517,18 @@ impl Scene {
             if !inst.material.is_valid() {
                 return Err(SceneError::InvalidMaterial { instance: i });
             }
-            let (expected, got) = (
-                inst.material.program.texture_count(),
-                inst.material.textures.len(),
-            );
+            let program = &inst.material.program;
+            if program.texture_count() > crate::program::MAX_TEXTURES
+                || program.params_size() > crate::program::MAX_PARAMS_SIZE
+            {
+                return Err(SceneError::ProgramTooLarge {
+                    instance: i,
+                    program: program.name(),
+                    textures: program.texture_count(),
+                    params_size: program.params_size(),
+                });
+            }
+            let (expected, got) = (program.texture_count(), inst.material.textures.len());
             if got != expected {
                 return Err(SceneError::TextureCount {
                     instance: i,

@@ -129,14 +129,14 @@ fn a_scene_built_in_a_few_lines_validates() {
     // Defaults of Scene::new.
     assert_eq!(s.ambient, Color::<LinearRgb>::new(0.05, 0.05, 0.05));
     assert_eq!(s.clear_color, Color::<LinearRgba>::new(0.0, 0.0, 0.0, 1.0));
-    // Every shading model validates (Textured with its texture).
+    // Every shading model validates (with the textures its program binds).
     let mut all = Scene::new(camera());
     for shading in Shading::ALL {
         let mut inst = instance(quad(), Mat4::IDENTITY);
-        inst.material = match shading {
-            Shading::Textured => Material::textured(texture()),
-            _ => Material::new(shading, Color::<LinearRgba>::WHITE),
-        };
+        inst.material = Material::new(shading, Color::<LinearRgba>::WHITE);
+        for _ in 0..shading.program().texture_count() {
+            inst.material.textures.push(texture());
+        }
         all.add(inst);
     }
     assert_eq!(all.validate(), Ok(()));
@@ -1017,4 +1017,71 @@ fn oversized_viewports_bad_scene_colours_and_a_stray_camera_position_are_rejecte
         matches!(&err, SceneError::InvalidCamera(m) if m.contains("position")),
         "{err}"
     );
+}
+
+#[test]
+fn programs_over_the_binding_limits_are_refused_by_the_scene() {
+    use shaders::program::{FragmentInput, MAX_PARAMS_SIZE, NoParams};
+    use shaders::shading::SurfaceVaryings;
+    use shaders::{FrameUniforms, InstanceUniforms, Program, Vertex};
+    shaders::wgsl_struct! {
+        /// 272 bytes: over the 256-byte limit.
+        pub struct Huge {
+            pub m: [typed_math::Mat4<typed_math::World, typed_math::World>; 4],
+            pub extra: Color<LinearRgba>,
+        }
+    }
+    struct TooBig;
+    impl Program for TooBig {
+        type Params = Huge;
+        type Varyings = SurfaceVaryings;
+        const NAME: &'static str = "too_big";
+        const TEXTURES: &'static [&'static str] = &[];
+        const VERTEX_FN: &'static str = "v";
+        const FRAGMENT_FN: &'static str = "f";
+        const FRAGMENT_TAKES_INPUT: bool = false;
+        fn wgsl_functions() -> Vec<&'static str> {
+            Vec::new()
+        }
+        fn wgsl_structs() -> Vec<String> {
+            Vec::new()
+        }
+        fn vertex(
+            _: &FrameUniforms,
+            i: &InstanceUniforms,
+            _: &Huge,
+            v: &Vertex,
+        ) -> (typed_math::ClipPoint, SurfaceVaryings) {
+            shaders::shading::surface::surface_vertex(i, *v)
+        }
+        fn fragment(
+            _: &FrameUniforms,
+            _: &InstanceUniforms,
+            p: &Huge,
+            _: &[std::sync::Arc<shaders::Texture>],
+            _: &SurfaceVaryings,
+            _: &FragmentInput,
+        ) -> Color<LinearRgba> {
+            p.extra
+        }
+    }
+    let _ = NoParams;
+    assert!(size_of::<Huge>() > MAX_PARAMS_SIZE);
+    let mut s = scene();
+    let mut inst = instance(quad(), Mat4::IDENTITY);
+    inst.material = Material::custom::<TooBig>(bytemuck::Zeroable::zeroed());
+    s.add(inst);
+    let e = s.validate().unwrap_err();
+    assert!(
+        matches!(
+            e,
+            SceneError::ProgramTooLarge {
+                instance: 2,
+                params_size: 272,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("256 bytes"), "{e}");
 }

@@ -21,6 +21,7 @@ pub mod depth;
 pub mod lambert;
 pub mod lighting;
 pub mod normals;
+pub mod sprite;
 pub mod surface;
 pub mod textured;
 pub mod unlit;
@@ -42,6 +43,7 @@ impl Shading {
         static TEXTURED: Shared = LazyLock::new(Erased::<textured::Shader>::shared);
         static NORMALS: Shared = LazyLock::new(Erased::<normals::Shader>::shared);
         static DEPTH: Shared = LazyLock::new(Erased::<depth::Shader>::shared);
+        static SPRITE: Shared = LazyLock::new(Erased::<sprite::Shader>::shared);
         let program: &Shared = match self {
             Shading::Unlit => &UNLIT,
             Shading::Lambert => &LAMBERT,
@@ -49,6 +51,7 @@ impl Shading {
             Shading::Textured => &TEXTURED,
             Shading::Normals => &NORMALS,
             Shading::Depth => &DEPTH,
+            Shading::Sprite => &SPRITE,
         };
         Arc::clone(program)
     }
