@@ -1,8 +1,7 @@
 //! [`shaders::Backend`] on wgpu.
 
-use std::collections::HashSet;
-
-use shaders::{Backend, Image, InstanceUniforms, Scene, Shading};
+use shaders::program::MAX_PARAMS_SIZE;
+use shaders::{Backend, Image, InstanceUniforms, Scene};
 
 use crate::context::GpuContext;
 use crate::error::GpuError;
@@ -10,7 +9,8 @@ use crate::offscreen::Offscreen;
 use crate::pipelines::{COLOR_FORMAT, Pipelines};
 use crate::resources::Resources;
 
-/// The GPU backend: a device, cached pipelines, meshes and textures
+/// The GPU backend: a device, a cached pipeline per shader program and
+/// fixed-function state, meshes and textures
 /// uploaded once, uniform buffers and an offscreen target reused across
 /// frames.
 ///
@@ -40,8 +40,41 @@ pub struct GpuBackend {
     offscreen: Option<Offscreen>,
     frame_buffer: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
-    instance_buffer: Option<(wgpu::Buffer, wgpu::BindGroup, usize)>,
+    uniforms: Option<UniformBuffers>,
     instance_stride: u64,
+    params_stride: u64,
+    /// Per-frame scratch, kept so that a steady frame allocates nothing.
+    staging: Staging,
+}
+
+/// The per-frame uniform blocks of every instance: its [`InstanceUniforms`]
+/// and its material block, each in a slot at a dynamic offset, with room
+/// for `capacity` instances (grown by powers of two).
+struct UniformBuffers {
+    instances: wgpu::Buffer,
+    materials: wgpu::Buffer,
+    group: wgpu::BindGroup,
+    capacity: usize,
+}
+
+/// Reused per-frame memory.
+#[derive(Default)]
+struct Staging {
+    instances: Vec<u8>,
+    materials: Vec<u8>,
+    draws: Vec<Draw>,
+}
+
+/// One draw call, resolved before the render pass.
+struct Draw {
+    instance: usize,
+    pipeline: wgpu::RenderPipeline,
+    textures: Option<wgpu::BindGroup>,
+}
+
+/// `size` rounded up to a multiple of `align`.
+fn aligned(size: usize, align: u64) -> u64 {
+    (size as u64).div_ceil(align) * align
 }
 
 impl GpuBackend {
@@ -71,7 +104,6 @@ impl GpuBackend {
             (pipelines, frame_buffer, frame_group)
         })?;
         let align = ctx.device.limits().min_uniform_buffer_offset_alignment as u64;
-        let instance_stride = (size_of::<InstanceUniforms>() as u64).div_ceil(align) * align;
         Ok(Self {
             ctx,
             pipelines,
@@ -79,8 +111,10 @@ impl GpuBackend {
             offscreen: None,
             frame_buffer,
             frame_group,
-            instance_buffer: None,
-            instance_stride,
+            uniforms: None,
+            instance_stride: aligned(size_of::<InstanceUniforms>(), align),
+            params_stride: aligned(MAX_PARAMS_SIZE, align),
+            staging: Staging::default(),
         })
     }
 
@@ -110,7 +144,7 @@ impl GpuBackend {
     /// the next frame recreates what it needs.
     fn forget_gpu_state(&mut self) {
         self.offscreen = None;
-        self.instance_buffer = None;
+        self.uniforms = None;
         self.resources = Resources::default();
         self.pipelines.forget();
     }
@@ -139,11 +173,13 @@ impl GpuBackend {
             offscreen,
             frame_buffer,
             frame_group,
-            instance_buffer,
+            uniforms,
             instance_stride,
+            params_stride,
+            staging,
         } = self;
-        let stride = *instance_stride;
-        ctx.scoped(|| {
+        let (instance_stride, params_stride) = (*instance_stride, *params_stride);
+        let result = ctx.scoped(|| {
             if offscreen
                 .as_ref()
                 .is_none_or(|o| (o.width, o.height) != (w, h))
@@ -153,71 +189,73 @@ impl GpuBackend {
             let offscreen = offscreen.as_ref().expect("created above");
             let view = view.unwrap_or(&offscreen.color_view);
 
-            // Upload what is new; drop what the scene no longer uses.
-            let mesh_ids: HashSet<_> = scene.instances.iter().map(|i| i.mesh.id()).collect();
-            let texture_ids: HashSet<_> = scene
-                .instances
-                .iter()
-                .filter_map(|i| i.material.texture.as_ref().map(|t| t.id()))
-                .collect();
-            resources.retain(&mesh_ids, &texture_ids);
-            // Meshes without triangles draw nothing (and wgpu rejects empty
-            // buffers), so they are neither uploaded nor drawn.
-            let drawn = |inst: &&shaders::Instance| !inst.mesh.indices().is_empty();
-            for inst in scene.instances.iter().filter(drawn) {
-                resources.mesh(&ctx.device, &inst.mesh);
-                if let (Shading::Textured, Some(tex)) =
-                    (inst.material.shading, &inst.material.texture)
-                {
-                    resources.texture(&ctx.device, &ctx.queue, &pipelines.texture_layout, tex);
+            // Upload what is new, create the pipelines the scene needs, and
+            // drop what it no longer uses. Meshes without triangles draw
+            // nothing (and wgpu rejects empty buffers), so they are neither
+            // uploaded nor drawn.
+            resources.begin_frame();
+            staging.draws.clear();
+            for (i, inst) in scene.instances.iter().enumerate() {
+                if inst.mesh.indices().is_empty() {
+                    continue;
                 }
-                pipelines.get(
-                    &ctx.device,
-                    inst.material.shading,
-                    inst.material.raster_state(),
-                    format,
-                );
+                let m = &inst.material;
+                let program = m.program();
+                let key =
+                    pipelines.prepare(&ctx.device, program.as_ref(), m.raster_state(), format)?;
+                resources.mesh(&ctx.device, &inst.mesh);
+                let textures = (program.texture_count() > 0).then(|| {
+                    let layout = pipelines.texture_layout(program.texture_count());
+                    resources
+                        .texture_group(&ctx.device, &ctx.queue, layout, &m.textures)
+                        .clone()
+                });
+                staging.draws.push(Draw {
+                    instance: i,
+                    pipeline: pipelines.get(&key).expect("prepared above").clone(),
+                    textures,
+                });
             }
+            resources.end_uploads();
 
-            // Uniforms: one frame block, one dynamically offset block per instance.
+            // Uniforms: one frame block; per instance, its block and its
+            // material block in slot `i` of two dynamically offset buffers.
             ctx.queue
                 .write_buffer(frame_buffer, 0, bytemuck::bytes_of(&frame));
             let needed = instances.len().max(1);
-            if instance_buffer
-                .as_ref()
-                .is_none_or(|(_, _, cap)| *cap < needed)
-            {
-                let capacity = needed.next_power_of_two();
-                let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("instance uniforms"),
-                    size: stride * capacity as u64,
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                });
-                let group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("instance uniforms"),
-                    layout: &pipelines.instance_layout,
-                    entries: &[wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                            buffer: &buffer,
-                            offset: 0,
-                            size: wgpu::BufferSize::new(size_of::<InstanceUniforms>() as u64),
-                        }),
-                    }],
-                });
-                *instance_buffer = Some((buffer, group, capacity));
+            if uniforms.as_ref().is_none_or(|u| u.capacity < needed) {
+                *uniforms = Some(UniformBuffers::new(
+                    &ctx.device,
+                    &pipelines.instance_layout,
+                    needed.next_power_of_two(),
+                    instance_stride,
+                    params_stride,
+                ));
             }
-            let (instance_buffer, instance_group, _) =
-                instance_buffer.as_ref().expect("allocated above");
-            let mut staging = vec![0u8; stride as usize * instances.len()];
-            for (i, u) in instances.iter().enumerate() {
-                let at = i * stride as usize;
-                staging[at..at + size_of::<InstanceUniforms>()]
+            let uniforms = uniforms.as_ref().expect("allocated above");
+            staging.instances.clear();
+            staging
+                .instances
+                .resize(instance_stride as usize * instances.len(), 0);
+            staging.materials.clear();
+            staging
+                .materials
+                .resize(params_stride as usize * instances.len(), 0);
+            for (i, (u, inst)) in instances.iter().zip(&scene.instances).enumerate() {
+                let at = i * instance_stride as usize;
+                staging.instances[at..at + size_of::<InstanceUniforms>()]
                     .copy_from_slice(bytemuck::bytes_of(u));
+                // `Scene::validate` checked the length against the
+                // program's, and `prepare` the program's against the slot.
+                let params = inst.material.params_bytes();
+                let at = i * params_stride as usize;
+                staging.materials[at..at + params.len()].copy_from_slice(params);
             }
-            if !staging.is_empty() {
-                ctx.queue.write_buffer(instance_buffer, 0, &staging);
+            if !staging.instances.is_empty() {
+                ctx.queue
+                    .write_buffer(&uniforms.instances, 0, &staging.instances);
+                ctx.queue
+                    .write_buffer(&uniforms.materials, 0, &staging.materials);
             }
 
             let mut encoder = ctx.device.create_command_encoder(&Default::default());
@@ -254,22 +292,20 @@ impl GpuBackend {
                     ..Default::default()
                 });
                 pass.set_bind_group(0, &*frame_group, &[]);
-                for (i, inst) in scene.instances.iter().enumerate() {
-                    if !drawn(&inst) {
-                        continue;
+                for draw in &staging.draws {
+                    let i = draw.instance as u64;
+                    pass.set_pipeline(&draw.pipeline);
+                    pass.set_bind_group(
+                        1,
+                        &uniforms.group,
+                        &[(i * instance_stride) as u32, (i * params_stride) as u32],
+                    );
+                    if let Some(group) = &draw.textures {
+                        pass.set_bind_group(2, group, &[]);
                     }
-                    let m = &inst.material;
-                    pass.set_pipeline(pipelines.get(
-                        &ctx.device,
-                        m.shading,
-                        m.raster_state(),
-                        format,
-                    ));
-                    pass.set_bind_group(1, instance_group, &[(i as u64 * stride) as u32]);
-                    if let (Shading::Textured, Some(tex)) = (m.shading, &m.texture) {
-                        pass.set_bind_group(2, &resources.textures[&tex.id()].bind_group, &[]);
-                    }
-                    let mesh = &resources.meshes[&inst.mesh.id()];
+                    let mesh = resources
+                        .uploaded_mesh(scene.instances[draw.instance].mesh.id())
+                        .expect("uploaded above");
                     pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                     pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                     pass.draw_indexed(0..mesh.index_count, 0, 0..1);
@@ -278,8 +314,54 @@ impl GpuBackend {
             if readback {
                 offscreen.record_copy(&mut encoder);
             }
-            ctx.queue.submit([encoder.finish()])
-        })
+            Ok(ctx.queue.submit([encoder.finish()]))
+        });
+        // Release the frame's handles; the Vec keeps its memory.
+        self.staging.draws.clear();
+        result?
+    }
+}
+
+impl UniformBuffers {
+    fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        capacity: usize,
+        instance_stride: u64,
+        params_stride: u64,
+    ) -> Self {
+        let buffer = |label, stride: u64| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: stride * capacity as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let instances = buffer("instance uniforms", instance_stride);
+        let materials = buffer("material uniforms", params_stride);
+        let binding = |binding, buffer, size: usize| wgpu::BindGroupEntry {
+            binding,
+            resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer,
+                offset: 0,
+                size: wgpu::BufferSize::new(size as u64),
+            }),
+        };
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("instance and material uniforms"),
+            layout,
+            entries: &[
+                binding(0, &instances, size_of::<InstanceUniforms>()),
+                binding(1, &materials, MAX_PARAMS_SIZE),
+            ],
+        });
+        Self {
+            instances,
+            materials,
+            group,
+            capacity,
+        }
     }
 }
 

@@ -26,6 +26,14 @@ pub enum GpuError {
     Readback(String),
     /// A window surface could not be created, configured or acquired.
     Surface(String),
+    /// A shader program cannot run on the GPU: its WGSL does not compile,
+    /// does not fit the binding model, or it is over the binding limits.
+    Shader {
+        /// The program's [`name`](shaders::DynProgram::name).
+        program: &'static str,
+        /// What is wrong, with the compiler's diagnostic.
+        message: String,
+    },
     /// The scene is invalid.
     Scene(SceneError),
     /// The output image could not be built.
@@ -54,6 +62,9 @@ impl fmt::Display for GpuError {
             Self::Timeout(m) => write!(f, "waiting for the GPU failed: {m}"),
             Self::Readback(m) => write!(f, "reading the image back from the GPU failed: {m}"),
             Self::Surface(m) => write!(f, "window surface error: {m}"),
+            Self::Shader { program, message } => {
+                write!(f, "shader program `{program}`: {message}")
+            }
             Self::Scene(e) => e.fmt(f),
             Self::Image(e) => e.fmt(f),
         }

@@ -2,9 +2,16 @@
 //!
 //! The [`shaders::Backend`] contract on wgpu 30: headless offscreen
 //! rendering into `Rgba8UnormSrgb` + `Depth32Float` targets with readback
-//! into [`shaders::Image`], one cached pipeline per shading model and blend
-//! mode, meshes and textures uploaded once and reused across frames, and
-//! uniforms straight from the typed `Pod` structs of `shaders`. Runs on any
+//! into [`shaders::Image`], one cached pipeline per shader program
+//! ([`shaders::DynProgram`], built-in or user-written) and fixed-function
+//! state, meshes and textures uploaded once and reused across frames, and
+//! uniforms straight from the typed `Pod` structs of `shaders`.
+//!
+//! Bindings follow [`shaders::program::assemble_wgsl`]: group 0 the frame
+//! block; group 1 the instance block and the material block (every program
+//! gets both, at dynamic offsets, so one layout serves all); group 2 the
+//! program's textures and samplers. A program whose WGSL does not compile
+//! is a [`GpuError::Shader`] naming it. Runs on any
 //! Vulkan adapter, including Mesa's lavapipe on machines without a GPU.
 //!
 //! With the `surface` feature, [`present::Presenter`] shows frames in a

@@ -1,14 +1,19 @@
-//! One render pipeline per (shading model, blend mode), created on first
-//! use and cached; bind group layouts shared by all of them.
+//! One shader module per [`DynProgram`], one pipeline layout per texture
+//! count and one render pipeline per (program, fixed-function state,
+//! target format), created on first use and cached.
 
+use std::any::TypeId;
 use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 
 use shaders::layout::{VertexFormat, VertexLayout};
-use shaders::shading::wgsl_source;
+use shaders::program::{MAX_PARAMS_SIZE, MAX_TEXTURES};
 use shaders::{
-    Blend, CullMode, DepthCompare, FrameUniforms, FrontFace, InstanceUniforms, RasterState,
-    Shading, Vertex,
+    Blend, CullMode, DepthCompare, DynProgram, FrameUniforms, FrontFace, InstanceUniforms,
+    RasterState, Vertex,
 };
+
+use crate::error::GpuError;
 
 /// The colour target format: 8-bit sRGB, shaded in linear light.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -18,12 +23,18 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 pub(crate) struct Pipelines {
     pub frame_layout: wgpu::BindGroupLayout,
     pub instance_layout: wgpu::BindGroupLayout,
-    pub texture_layout: wgpu::BindGroupLayout,
-    plain_layout: wgpu::PipelineLayout,
-    textured_layout: wgpu::PipelineLayout,
-    modules: HashMap<Shading, wgpu::ShaderModule>,
-    pipelines: HashMap<(Shading, RasterState, wgpu::TextureFormat), wgpu::RenderPipeline>,
+    /// `texture_layouts[n - 1]`: the group 2 layout of programs with `n`
+    /// textures.
+    texture_layouts: Vec<wgpu::BindGroupLayout>,
+    /// `pipeline_layouts[n]`: the layout of every program with `n` textures.
+    pipeline_layouts: Vec<wgpu::PipelineLayout>,
+    modules: HashMap<TypeId, wgpu::ShaderModule>,
+    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
+
+/// What a pipeline is created for: the program, its fixed-function state
+/// and the colour target format.
+pub(crate) type PipelineKey = (TypeId, RasterState, wgpu::TextureFormat);
 
 fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
@@ -46,53 +57,70 @@ fn vertex_format(f: VertexFormat) -> wgpu::VertexFormat {
     }
 }
 
-/// A bind group layout of a filterable 2D texture (binding 0) and its
-/// sampler (binding 1), for fragment shaders.
-pub(crate) fn texture_sampler_layout(device: &wgpu::Device, label: &str) -> wgpu::BindGroupLayout {
+/// A bind group layout of `count` filterable 2D textures and their
+/// samplers for fragment shaders: texture `i` at binding `2i`, its sampler
+/// at `2i + 1` (the binding model of [`shaders::program::assemble_wgsl`]).
+pub(crate) fn texture_sampler_layout(
+    device: &wgpu::Device,
+    label: &str,
+    count: usize,
+) -> wgpu::BindGroupLayout {
+    let entries: Vec<wgpu::BindGroupLayoutEntry> = (0..count as u32)
+        .flat_map(|i| {
+            [
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2 * i,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2 * i + 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ]
+        })
+        .collect();
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some(label),
-        entries: &[
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ],
+        entries: &entries,
     })
 }
 
-/// The bind group of `view` and `sampler` for a [`texture_sampler_layout`].
+/// The bind group of `textures` (view and sampler each) for a
+/// [`texture_sampler_layout`] of as many textures.
 pub(crate) fn texture_sampler_group(
     device: &wgpu::Device,
     label: &str,
     layout: &wgpu::BindGroupLayout,
-    view: &wgpu::TextureView,
-    sampler: &wgpu::Sampler,
+    textures: &[(&wgpu::TextureView, &wgpu::Sampler)],
 ) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = textures
+        .iter()
+        .zip(0u32..)
+        .flat_map(|((view, sampler), i)| {
+            [
+                wgpu::BindGroupEntry {
+                    binding: 2 * i,
+                    resource: wgpu::BindingResource::TextureView(view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2 * i + 1,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                },
+            ]
+        })
+        .collect();
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some(label),
         layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::TextureView(view),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::Sampler(sampler),
-            },
-        ],
+        entries: &entries,
     })
 }
 
@@ -148,31 +176,36 @@ impl Pipelines {
             label: Some("frame uniforms"),
             entries: &[uniform_entry(0, size_of::<FrameUniforms>(), false)],
         });
+        // The material block is bound for every program, also those that
+        // declare none, so that one layout serves them all.
         let instance_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("instance uniforms"),
-            entries: &[uniform_entry(0, size_of::<InstanceUniforms>(), true)],
-        });
-        let texture_layout = texture_sampler_layout(device, "albedo texture");
-        let plain_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("untextured"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&instance_layout)],
-            immediate_size: 0,
-        });
-        let textured_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("textured"),
-            bind_group_layouts: &[
-                Some(&frame_layout),
-                Some(&instance_layout),
-                Some(&texture_layout),
+            label: Some("instance and material uniforms"),
+            entries: &[
+                uniform_entry(0, size_of::<InstanceUniforms>(), true),
+                uniform_entry(1, MAX_PARAMS_SIZE, true),
             ],
-            immediate_size: 0,
         });
+        let texture_layouts: Vec<_> = (1..=MAX_TEXTURES)
+            .map(|n| texture_sampler_layout(device, "material textures", n))
+            .collect();
+        let pipeline_layouts = (0..=MAX_TEXTURES)
+            .map(|n| {
+                let mut groups = vec![Some(&frame_layout), Some(&instance_layout)];
+                if n > 0 {
+                    groups.push(Some(&texture_layouts[n - 1]));
+                }
+                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("program"),
+                    bind_group_layouts: &groups,
+                    immediate_size: 0,
+                })
+            })
+            .collect();
         Self {
             frame_layout,
             instance_layout,
-            texture_layout,
-            plain_layout,
-            textured_layout,
+            texture_layouts,
+            pipeline_layouts,
             modules: HashMap::new(),
             pipelines: HashMap::new(),
         }
@@ -184,84 +217,159 @@ impl Pipelines {
         self.pipelines.clear();
     }
 
-    /// The pipeline for `shading` with fixed-function `state` into
-    /// `format`, created once.
-    pub fn get(
+    /// The group 2 layout of a program with `count` textures (1 to
+    /// [`MAX_TEXTURES`], checked by [`check_program`]).
+    pub fn texture_layout(&self, count: usize) -> &wgpu::BindGroupLayout {
+        &self.texture_layouts[count - 1]
+    }
+
+    /// The cached pipeline of `key`, made by [`prepare`](Self::prepare).
+    pub fn get(&self, key: &PipelineKey) -> Option<&wgpu::RenderPipeline> {
+        self.pipelines.get(key)
+    }
+
+    /// Creates, once, the shader module of `program` and its pipeline with
+    /// fixed-function `state` into `format`. A program over the binding
+    /// limits, WGSL that does not compile or a module that does not fit the
+    /// binding model is a [`GpuError::Shader`] naming the program.
+    pub fn prepare(
         &mut self,
         device: &wgpu::Device,
-        shading: Shading,
+        program: &dyn DynProgram,
         state: RasterState,
         format: wgpu::TextureFormat,
-    ) -> &wgpu::RenderPipeline {
-        let module = self.modules.entry(shading).or_insert_with(|| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("shading model"),
-                source: wgpu::ShaderSource::Wgsl(wgsl_source(shading).into()),
-            })
-        });
-        let layout = if shading == Shading::Textured {
-            &self.textured_layout
-        } else {
-            &self.plain_layout
+    ) -> Result<PipelineKey, GpuError> {
+        let key = (program.program_id(), state, format);
+        if self.pipelines.contains_key(&key) {
+            return Ok(key);
+        }
+        check_program(program)?;
+        let shader_error = |what: &str, e: wgpu::Error| GpuError::Shader {
+            program: program.name(),
+            message: format!("{what}: {e}"),
         };
-        self.pipelines
-            .entry((shading, state, format))
-            .or_insert_with(|| {
-                let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
-                    .into_iter()
-                    .map(|a| wgpu::VertexAttribute {
-                        format: vertex_format(a.format),
-                        offset: a.offset,
-                        shader_location: a.location,
+        let module = match self.modules.entry(key.0) {
+            Entry::Occupied(e) => e.into_mut(),
+            Entry::Vacant(slot) => {
+                let (module, error) = caught(device, || {
+                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some(program.name()),
+                        source: wgpu::ShaderSource::Wgsl(program.wgsl().into()),
                     })
-                    .collect();
-                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some("shading pipeline"),
-                    layout: Some(layout),
-                    vertex: wgpu::VertexState {
-                        module,
-                        entry_point: Some("vs_main"),
-                        compilation_options: Default::default(),
-                        buffers: &[Some(wgpu::VertexBufferLayout {
-                            array_stride: Vertex::stride(),
-                            step_mode: wgpu::VertexStepMode::Vertex,
-                            attributes: &attributes,
-                        })],
-                    },
-                    primitive: wgpu::PrimitiveState {
-                        topology: wgpu::PrimitiveTopology::TriangleList,
-                        front_face: match state.front_face {
-                            FrontFace::Ccw => wgpu::FrontFace::Ccw,
-                            FrontFace::Cw => wgpu::FrontFace::Cw,
-                        },
-                        cull_mode: match state.cull {
-                            CullMode::None => None,
-                            CullMode::Back => Some(wgpu::Face::Back),
-                            CullMode::Front => Some(wgpu::Face::Front),
-                        },
-                        ..Default::default()
-                    },
-                    depth_stencil: Some(wgpu::DepthStencilState {
-                        format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(state.depth_write),
-                        depth_compare: Some(compare_function(state.depth_compare)),
-                        stencil: Default::default(),
-                        bias: Default::default(),
-                    }),
-                    multisample: Default::default(),
-                    fragment: Some(wgpu::FragmentState {
-                        module,
-                        entry_point: Some("fs_main"),
-                        compilation_options: Default::default(),
-                        targets: &[Some(wgpu::ColorTargetState {
-                            format,
-                            blend: blend_state(state.blend),
-                            write_mask: wgpu::ColorWrites::ALL,
-                        })],
-                    }),
-                    multiview_mask: None,
-                    cache: None,
-                })
-            })
+                });
+                if let Some(e) = error {
+                    return Err(shader_error("its WGSL module is invalid", e));
+                }
+                slot.insert(module)
+            }
+        };
+        let layout = &self.pipeline_layouts[program.texture_count()];
+        let (pipeline, error) = caught(device, || {
+            create_pipeline(device, program.name(), module, layout, state, format)
+        });
+        if let Some(e) = error {
+            return Err(shader_error(
+                "its pipeline cannot be created (does the WGSL fit the binding model?)",
+                e,
+            ));
+        }
+        self.pipelines.insert(key, pipeline);
+        Ok(key)
     }
+}
+
+/// Refuses a program over the limits of the binding model.
+pub(crate) fn check_program(program: &dyn DynProgram) -> Result<(), GpuError> {
+    let message = if program.texture_count() > MAX_TEXTURES {
+        format!(
+            "binds {} textures, more than the {MAX_TEXTURES} the GPU backend supports",
+            program.texture_count()
+        )
+    } else if program.params_size() > MAX_PARAMS_SIZE {
+        format!(
+            "has a {}-byte uniform block, more than MAX_PARAMS_SIZE ({MAX_PARAMS_SIZE} bytes)",
+            program.params_size()
+        )
+    } else {
+        return Ok(());
+    };
+    Err(GpuError::Shader {
+        program: program.name(),
+        message,
+    })
+}
+
+/// Runs `f` inside a validation error scope of its own, so that its error
+/// is told apart from the frame's.
+fn caught<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Option<wgpu::Error>) {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let value = f();
+    (value, pollster::block_on(scope.pop()))
+}
+
+/// The render pipeline of `module` (entry points `vs_main` and `fs_main`)
+/// with fixed-function `state`.
+fn create_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    state: RasterState,
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
+        .into_iter()
+        .map(|a| wgpu::VertexAttribute {
+            format: vertex_format(a.format),
+            offset: a.offset,
+            shader_location: a.location,
+        })
+        .collect();
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: Vertex::stride(),
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &attributes,
+            })],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            front_face: match state.front_face {
+                FrontFace::Ccw => wgpu::FrontFace::Ccw,
+                FrontFace::Cw => wgpu::FrontFace::Cw,
+            },
+            cull_mode: match state.cull {
+                CullMode::None => None,
+                CullMode::Back => Some(wgpu::Face::Back),
+                CullMode::Front => Some(wgpu::Face::Front),
+            },
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(state.depth_write),
+            depth_compare: Some(compare_function(state.depth_compare)),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: blend_state(state.blend),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
 }

@@ -144,7 +144,7 @@ impl Presenter {
         let (layout, pipeline, sampler) = ctx.scoped(|| {
             surface.configure(&ctx.device, &config);
             let device = &ctx.device;
-            let layout = crate::pipelines::texture_sampler_layout(device, "blit image");
+            let layout = crate::pipelines::texture_sampler_layout(device, "blit image", 1);
             let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some("blit"),
                 bind_group_layouts: &[Some(&layout)],
@@ -313,8 +313,7 @@ impl Presenter {
                     &ctx.device,
                     "presented image",
                     layout,
-                    &view,
-                    sampler,
+                    &[(&view, sampler)],
                 );
                 *uploaded = Some(Uploaded {
                     texture,
