@@ -224,10 +224,20 @@ impl GpuBackend {
                 .write_buffer(frame_buffer, 0, bytemuck::bytes_of(&frame));
             let needed = instances.len().max(1);
             if uniforms.as_ref().is_none_or(|u| u.capacity < needed) {
+                let capacity = needed.next_power_of_two();
+                // Dynamic offsets are `u32`: every slot must be addressable.
+                let largest = instance_stride.max(params_stride) * capacity as u64;
+                if largest > u64::from(u32::MAX) {
+                    return Err(GpuError::OutOfMemory(format!(
+                        "{} instances need {largest} bytes of uniforms in one buffer, \
+                         more than a dynamic offset (u32) reaches",
+                        instances.len()
+                    )));
+                }
                 *uniforms = Some(UniformBuffers::new(
                     &ctx.device,
                     &pipelines.instance_layout,
-                    needed.next_power_of_two(),
+                    capacity,
                     instance_stride,
                     params_stride,
                 ));
@@ -237,18 +247,21 @@ impl GpuBackend {
             staging
                 .instances
                 .resize(instance_stride as usize * instances.len(), 0);
+            for (i, u) in instances.iter().enumerate() {
+                let at = i * instance_stride as usize;
+                staging.instances[at..at + size_of::<InstanceUniforms>()]
+                    .copy_from_slice(bytemuck::bytes_of(u));
+            }
+            // Material blocks of the drawn instances only: `prepare` checked
+            // that their programs' blocks fit a slot, and `Scene::validate`
+            // that the bytes are the program's size. The others stay zero.
             staging.materials.clear();
             staging
                 .materials
                 .resize(params_stride as usize * instances.len(), 0);
-            for (i, (u, inst)) in instances.iter().zip(&scene.instances).enumerate() {
-                let at = i * instance_stride as usize;
-                staging.instances[at..at + size_of::<InstanceUniforms>()]
-                    .copy_from_slice(bytemuck::bytes_of(u));
-                // `Scene::validate` checked the length against the
-                // program's, and `prepare` the program's against the slot.
-                let params = inst.material.params_bytes();
-                let at = i * params_stride as usize;
+            for draw in &staging.draws {
+                let params = scene.instances[draw.instance].material.params_bytes();
+                let at = draw.instance * params_stride as usize;
                 staging.materials[at..at + params.len()].copy_from_slice(params);
             }
             if !staging.instances.is_empty() {

@@ -399,3 +399,83 @@ fn programs_over_the_binding_limits_are_errors() {
         "{err:?}"
     );
 }
+
+shaders::wgsl_struct! {
+    /// 320 bytes: more than `MAX_PARAMS_SIZE`.
+    pub struct HugeParams {
+        pub a: glam::Mat4,
+        pub b: glam::Mat4,
+        pub c: glam::Mat4,
+        pub d: glam::Mat4,
+        pub e: glam::Mat4,
+    }
+}
+
+/// A program whose uniform block is larger than a material slot.
+struct HugeBlock;
+
+impl Program for HugeBlock {
+    type Params = HugeParams;
+    type Varyings = UvVaryings;
+    const NAME: &'static str = "huge block";
+    const TEXTURES: &'static [&'static str] = &[];
+    const VERTEX_FN: &'static str = "tinted_vertex";
+    const FRAGMENT_FN: &'static str = "huge_fragment";
+    const FRAGMENT_TAKES_INPUT: bool = false;
+    fn wgsl_functions() -> Vec<&'static str> {
+        vec![
+            TINTED_WGSL,
+            "fn huge_fragment(in: UvVaryings) -> vec4<f32> { return material.e[0]; }\n",
+        ]
+    }
+    fn wgsl_structs() -> Vec<String> {
+        Vec::new()
+    }
+    fn vertex(
+        _: &FrameUniforms,
+        instance: &InstanceUniforms,
+        _: &HugeParams,
+        v: &Vertex,
+    ) -> (ClipPoint, UvVaryings) {
+        (instance.model_to_clip * v.position, UvVaryings { uv: v.uv })
+    }
+    fn fragment(
+        _: &FrameUniforms,
+        _: &InstanceUniforms,
+        params: &HugeParams,
+        _: &[Arc<Texture>],
+        _: &UvVaryings,
+        _: &FragmentInput,
+    ) -> Color<LinearRgba> {
+        Color::<LinearRgba>::from_array(params.e.x_axis.to_array())
+    }
+}
+
+#[test]
+fn uniform_blocks_larger_than_a_slot_are_errors() {
+    if skip_gpu() {
+        eprintln!("SKIPPED (TYPED3D_SKIP_GPU_TESTS=1)");
+        return;
+    }
+    assert!(size_of::<HugeParams>() > shaders::program::MAX_PARAMS_SIZE);
+    let mut gpu = gpu();
+    let mut scene = Scene::new(camera(16));
+    let material = Material::custom::<HugeBlock>(bytemuck::Zeroable::zeroed());
+    // On a mesh without triangles it is never drawn, so nothing is wrong.
+    scene.add(Instance {
+        mesh: Arc::new(Mesh::new(vec![], vec![]).unwrap()),
+        transform: Mat4::IDENTITY,
+        material: material.clone(),
+    });
+    assert!(gpu.render(&scene).is_ok());
+    scene.add(Instance {
+        mesh: quad(),
+        transform: Mat4::IDENTITY,
+        material,
+    });
+    let err = gpu.render(&scene).unwrap_err();
+    assert!(
+        matches!(&err, GpuError::Shader { program: "huge block", message } if message.contains("320-byte")),
+        "{err:?}"
+    );
+}
