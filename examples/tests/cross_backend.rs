@@ -62,15 +62,20 @@ fn out_dir(name: &str) -> PathBuf {
 /// Renders `name` on both backends, writes the images when they disagree
 /// too much, and returns the metrics.
 fn check(name: &str, min_covered: f64) -> Option<Metrics> {
-    let gpu = gpu()?;
     let scene = scene(name, WIDTH, HEIGHT)
         .expect("known scene")
         .expect("scene builds");
-    let cpu_image = SoftBackend::new().render(&scene).expect("CPU render");
+    check_scene(name, &scene, min_covered)
+}
+
+/// Renders `scene` on both backends and checks it as [`check`] does.
+fn check_scene(name: &str, scene: &shaders::Scene, min_covered: f64) -> Option<Metrics> {
+    let gpu = gpu()?;
+    let cpu_image = SoftBackend::new().render(scene).expect("CPU render");
     let gpu_image = gpu
         .lock()
         .unwrap_or_else(|e| e.into_inner())
-        .render(&scene)
+        .render(scene)
         .expect("GPU render");
     let metrics = compare(&cpu_image, &gpu_image, scene.clear_color.to_srgb8()).expect("same size");
     println!("{name}: {metrics}");
@@ -121,6 +126,101 @@ scene_tests!(
     nonuniform_scale: 0.07,
     showcase: 0.3,
 );
+
+/// A user program written by hand (Rust stages, WGSL functions), outside
+/// the `shaders` crate: the texture times a tint from its own uniform
+/// block.
+mod tinted {
+    use std::sync::Arc;
+
+    use shaders::program::{FragmentInput, Program};
+    use shaders::{FrameUniforms, InstanceUniforms, Texture, Uv, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba, Point2};
+
+    shaders::wgsl_struct! {
+        /// The tint's uniform block.
+        pub struct TintParams {
+            pub tint: Color<LinearRgba>,
+        }
+    }
+
+    shaders::varyings! {
+        /// Texture coordinates.
+        pub struct TintVaryings {
+            pub uv: Point2<Uv>,
+        }
+    }
+
+    /// The program.
+    pub struct Tinted;
+
+    impl Program for Tinted {
+        type Params = TintParams;
+        type Varyings = TintVaryings;
+        const NAME: &'static str = "tinted";
+        const TEXTURES: &'static [&'static str] = &["picture"];
+        const VERTEX_FN: &'static str = "tinted_vertex";
+        const FRAGMENT_FN: &'static str = "tinted_fragment";
+        const FRAGMENT_TAKES_INPUT: bool = false;
+        fn wgsl_functions() -> Vec<&'static str> {
+            vec![
+                "fn tinted_vertex(v: Vertex) -> VertexResult {
+    var out: TintVaryings;
+    out.uv = v.uv;
+    return VertexResult(instance.model_to_clip * vec4<f32>(v.position, 1.0), out);
+}
+fn tinted_fragment(in: TintVaryings) -> vec4<f32> {
+    return textureSample(picture, picture_sampler, in.uv) * material.tint;
+}
+",
+            ]
+        }
+        fn wgsl_structs() -> Vec<String> {
+            Vec::new()
+        }
+        fn vertex(
+            _: &FrameUniforms,
+            instance: &InstanceUniforms,
+            _: &TintParams,
+            v: &Vertex,
+        ) -> (ClipPoint, TintVaryings) {
+            (
+                instance.model_to_clip * v.position,
+                TintVaryings { uv: v.uv },
+            )
+        }
+        fn fragment(
+            _: &FrameUniforms,
+            _: &InstanceUniforms,
+            params: &TintParams,
+            textures: &[Arc<Texture>],
+            v: &TintVaryings,
+            _: &FragmentInput,
+        ) -> Color<LinearRgba> {
+            textures[0].sample(v.uv) * params.tint
+        }
+    }
+}
+
+/// The textured quad drawn by [`tinted::Tinted`], a user program, instead
+/// of the built-in textured model: both backends render it alike.
+#[test]
+fn user_program() {
+    use shaders::Material;
+    use tinted::{TintParams, Tinted};
+    let mut scene = scene("textured_quad", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    for inst in &mut scene.instances {
+        let textures = inst.material.textures.clone();
+        let mut material = Material::custom::<Tinted>(TintParams {
+            tint: typed_math::linear_rgba(0.9, 0.5, 0.2, 1.0),
+        });
+        material.textures = textures;
+        inst.material = material;
+    }
+    check_scene("user_program", &scene, 0.3);
+}
 
 #[test]
 fn readback_handles_widths_that_are_not_multiples_of_64() {
