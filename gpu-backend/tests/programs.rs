@@ -312,11 +312,10 @@ fn every_builtin_model_renders() {
             color: Color::<LinearRgb>::WHITE,
             intensity: 1.0,
         });
-        let material = if shading == Shading::Textured {
-            Material::textured(red_green())
-        } else {
-            Material::new(shading, linear_rgba(0.8, 0.3, 0.2, 1.0))
-        };
+        let mut material = Material::new(shading, linear_rgba(0.8, 0.3, 0.2, 1.0));
+        for _ in 0..shading.program().texture_count() {
+            material = material.with_texture(red_green());
+        }
         scene.add(Instance {
             mesh: sphere.clone(),
             transform: Mat4::IDENTITY,
@@ -393,9 +392,17 @@ fn programs_over_the_binding_limits_are_errors() {
         transform: Mat4::IDENTITY,
         material,
     });
+    // The scene refuses it before any GPU work, as the CPU backend does.
     let err = gpu.render(&scene).unwrap_err();
     assert!(
-        matches!(&err, GpuError::Shader { program: "too many textures", message } if message.contains("5 textures")),
+        matches!(
+            &err,
+            GpuError::Scene(shaders::SceneError::ProgramTooLarge {
+                program: "too many textures",
+                textures: 5,
+                ..
+            })
+        ),
         "{err:?}"
     );
 }
@@ -461,21 +468,31 @@ fn uniform_blocks_larger_than_a_slot_are_errors() {
     let mut gpu = gpu();
     let mut scene = Scene::new(camera(16));
     let material = Material::custom::<HugeBlock>(bytemuck::Zeroable::zeroed());
-    // On a mesh without triangles it is never drawn, so nothing is wrong.
+    // Refused by the scene, drawn or not (even on a mesh without
+    // triangles), the same way on both backends.
     scene.add(Instance {
         mesh: Arc::new(Mesh::new(vec![], vec![]).unwrap()),
         transform: Mat4::IDENTITY,
         material: material.clone(),
     });
-    assert!(gpu.render(&scene).is_ok());
+    let err = gpu.render(&scene).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            GpuError::Scene(shaders::SceneError::ProgramTooLarge {
+                program: "huge block",
+                params_size: 320,
+                ..
+            })
+        ),
+        "{err:?}"
+    );
+    scene.instances[0].material =
+        Material::new(shaders::Shading::Unlit, linear_rgba(1.0, 1.0, 1.0, 1.0));
     scene.add(Instance {
         mesh: quad(),
         transform: Mat4::IDENTITY,
         material,
     });
-    let err = gpu.render(&scene).unwrap_err();
-    assert!(
-        matches!(&err, GpuError::Shader { program: "huge block", message } if message.contains("320-byte")),
-        "{err:?}"
-    );
+    assert!(gpu.render(&scene).is_err());
 }
