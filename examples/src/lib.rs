@@ -6,6 +6,7 @@
 pub mod camera;
 pub mod materials;
 pub mod metrics;
+pub mod particles;
 pub mod scenes;
 
 /// The backend the `gpu` / `soft` cargo features select: the GPU backend

@@ -127,6 +127,38 @@ scene_tests!(
     showcase: 0.3,
 );
 
+/// The user materials of `examples::materials` (toon, procedural wood, the
+/// vertex-animated wave at t = 0.75 s), at the same tolerance.
+macro_rules! material_tests {
+    ($($name:ident: $min_covered:expr),* $(,)?) => {$(
+        #[test]
+        fn $name() {
+            let scene = examples::materials::scene(stringify!($name), WIDTH, HEIGHT, 0.75)
+                .expect("known scene")
+                .expect("scene builds");
+            check_scene(stringify!($name), &scene, $min_covered);
+        }
+    )*};
+}
+
+material_tests!(
+    toon_material: 0.1,
+    wood_material: 0.1,
+    wave_material: 0.3,
+);
+
+#[test]
+fn particle_ball() {
+    let scene = examples::particles::particle_ball(WIDTH, HEIGHT, 10_000).expect("scene builds");
+    check_scene("particle_ball", &scene, 0.1);
+}
+
+#[test]
+fn particle_fountain() {
+    let scene = examples::particles::fountain(WIDTH, HEIGHT, 1.5).expect("scene builds");
+    check_scene("particle_fountain", &scene, 0.01);
+}
+
 /// A user program written by hand (Rust stages, WGSL functions), outside
 /// the `shaders` crate: the texture times a tint from its own uniform
 /// block.
