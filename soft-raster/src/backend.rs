@@ -1,12 +1,16 @@
 //! [`shaders::Backend`] on the CPU: a whole [`Scene`] to an [`Image`] in one
-//! call, with the shading models' CPU functions.
+//! call, every instance drawn by its material's [`shaders::Program`] run
+//! natively (one virtual call per draw for the vertex stage, one per batch
+//! of fragments for the fragment stage).
 
 use std::collections::HashMap;
 use std::fmt;
 use std::sync::Arc;
 
-use shaders::shading::{self, Varyings};
-use shaders::{Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError, Vertex};
+use shaders::{
+    Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError, VaryingBlock, Vertex,
+};
+use typed_math::ClipPoint;
 
 use crate::error::DrawError;
 use crate::pipeline::Rasterizer;
@@ -60,8 +64,8 @@ impl From<SoftError> for RenderError {
     }
 }
 
-/// The CPU backend. Keeps its target, rasterizer buffers and interleaved
-/// vertex buffers (per [`MeshId`]) between frames.
+/// The CPU backend. Keeps its target, rasterizer buffers, interleaved
+/// vertex buffers (per [`MeshId`]) and shaded-vertex buffer between frames.
 ///
 /// ```
 /// use std::sync::Arc;
@@ -80,9 +84,12 @@ impl From<SoftError> for RenderError {
 /// assert_eq!((image.width(), image.height()), (64, 48));
 /// ```
 pub struct SoftBackend {
-    raster: Rasterizer<Varyings>,
+    raster: Rasterizer<VaryingBlock>,
     target: Option<Target>,
     vertices: HashMap<MeshId, Arc<Vec<Vertex>>>,
+    /// The current instance's vertices after its program's vertex stage
+    /// (they depend on program, parameters and instance, so not cached).
+    shaded: Vec<(ClipPoint, VaryingBlock)>,
     last_stats: Stats,
 }
 
@@ -101,11 +108,12 @@ impl SoftBackend {
     pub fn with_threads(threads: usize) -> Result<Self, DrawError> {
         Ok(Self::with_rasterizer(Rasterizer::with_threads(threads)?))
     }
-    fn with_rasterizer(raster: Rasterizer<Varyings>) -> Self {
+    fn with_rasterizer(raster: Rasterizer<VaryingBlock>) -> Self {
         Self {
             raster,
             target: None,
             vertices: HashMap::new(),
+            shaded: Vec::new(),
             last_stats: Stats::default(),
         }
     }
@@ -139,23 +147,26 @@ impl SoftBackend {
                 .clone();
             let material = &instance.material;
             let state = PipelineState::from_raster(material.raster_state());
-            let stage = shading::VertexStage::new(uniforms);
-            let texture = material.texture.as_deref();
-            let s = self.raster.draw(
+            let program = material.program();
+            let params = material.params_bytes();
+            self.shaded.clear();
+            program.shade_vertices(&frame, uniforms, params, &vertices, &mut self.shaded);
+            let s = self.raster.draw_batched(
                 target,
                 &state,
-                &vertices,
+                &self.shaded,
                 instance.mesh.indices(),
-                |v| stage.run(v),
-                |f| {
-                    Some(shading::fragment(
-                        material.shading,
+                |inputs, varyings, out| {
+                    program.shade_fragments(
                         &frame,
                         uniforms,
-                        texture,
-                        &f.varyings,
-                        f.depth,
-                    ))
+                        params,
+                        &material.textures,
+                        inputs,
+                        varyings,
+                        out,
+                    );
+                    0
                 },
             )?;
             stats.accumulate(&s);

@@ -4,12 +4,13 @@
 //! reused from frame to frame.
 
 use rayon::prelude::*;
+use shaders::FragmentInput;
 use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
 
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
-use crate::raster::{Fragment, TileCounts, rasterize_in_tile};
+use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, project, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
@@ -123,6 +124,10 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     /// colour, or `None` to discard. Index errors are `Err`; non-finite,
     /// degenerate, back-facing and off-screen triangles are culled and
     /// counted in the returned [`Stats`].
+    ///
+    /// Fragments go through the batch path of
+    /// [`draw_batched`](Rasterizer::draw_batched): the closure is called
+    /// for each fragment of a batch in a loop the compiler sees whole.
     pub fn draw<I, VS, FS>(
         &mut self,
         target: &mut Target,
@@ -138,15 +143,125 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
     {
         check_indices(indices, vertices.len(), 3)?;
+        let batch_shader =
+            |inputs: &[FragmentInput], varyings: &[V], out: &mut [Color<LinearRgba>]| {
+                let mut discard: DiscardMask = 0;
+                for (k, ((input, v), o)) in inputs.iter().zip(varyings).zip(out).enumerate() {
+                    let fragment = Fragment {
+                        position: input.position,
+                        depth: input.depth,
+                        front_facing: input.front_facing,
+                        varyings: *v,
+                    };
+                    match fragment_shader(&fragment) {
+                        Some(color) => *o = color,
+                        None => discard |= 1 << k,
+                    }
+                }
+                discard
+            };
+        let threads = self.threads();
         // A clone of the handle: a panicking shader cannot lose the pool.
         let pool = self.pool.clone();
         let mut run = || {
-            self.draw_inner(
+            let ctx = SetupContext::new(target, state);
+            // Vertex stage, in parallel, into the reused buffers: shading,
+            // then the per-vertex half of setup (outcodes, divide,
+            // viewport, snap).
+            vertices
+                .par_iter()
+                .map(|v| {
+                    let shaded = vertex_shader(v);
+                    let info = VertexInfo::new(shaded.0, &ctx);
+                    (shaded, info)
+                })
+                .unzip_into_vecs(&mut self.shaded, &mut self.projected);
+            draw_triangles(
                 target,
-                state,
-                vertices,
+                &ctx,
+                &self.shaded,
+                &self.projected,
+                &mut self.chunks,
+                threads,
                 indices,
-                &vertex_shader,
+                &batch_shader,
+            )
+        };
+        Ok(match pool {
+            Some(pool) => pool.install(run),
+            None => run(),
+        })
+    }
+
+    /// Draws indexed triangles of already shaded vertices (clip-space
+    /// position and varyings) with a batch fragment shader.
+    ///
+    /// `fragment_shader(inputs, varyings, colors)` shades a batch of
+    /// fragments: all three slices have the same length (1 to
+    /// [`MAX_BATCH`](crate::MAX_BATCH)); it writes `colors[i]` for the fragment with
+    /// `inputs[i]` and `varyings[i]` and returns the [`DiscardMask`] of the
+    /// fragments to drop (0 to keep all). A batch holds the fragments of one
+    /// triangle in one row of one tile that passed the depth test, in
+    /// increasing x (not necessarily adjacent), so a wide shader can take
+    /// them several at a time. One call per batch: a dynamically dispatched
+    /// shader costs one virtual call per span, not per fragment. Errors and
+    /// culling as in [`draw`](Rasterizer::draw).
+    ///
+    /// ```
+    /// use shaders::FragmentInput;
+    /// use soft_raster::{ColorFormat, PipelineState, Rasterizer, Target};
+    /// use typed_math::{linear_rgba, ClipPoint, Color, LinearRgba};
+    ///
+    /// let vertices = [
+    ///     (ClipPoint::new(-1.0, -1.0, 0.5, 1.0), 0.0f32),
+    ///     (ClipPoint::new(3.0, -1.0, 0.5, 1.0), 1.0),
+    ///     (ClipPoint::new(-1.0, 3.0, 0.5, 1.0), 0.0),
+    /// ];
+    /// let mut target = Target::new(8, 8, ColorFormat::Rgba8Srgb).unwrap();
+    /// let stats = Rasterizer::new()
+    ///     .draw_batched(&mut target, &PipelineState::default(), &vertices, &[0, 1, 2],
+    ///         |inputs: &[FragmentInput], v: &[f32], out: &mut [Color<LinearRgba>]| {
+    ///             for (o, v) in out.iter_mut().zip(v) {
+    ///                 *o = linear_rgba(1.0, *v, 0.0, 1.0);
+    ///             }
+    ///             // Discard the left half.
+    ///             inputs.iter().enumerate()
+    ///                 .filter(|(_, f)| f.position.x() < 4.0)
+    ///                 .fold(0, |mask, (i, _)| mask | 1 << i)
+    ///         })
+    ///     .unwrap();
+    /// assert_eq!((stats.fragments_shaded, stats.fragments_written), (64, 32));
+    /// assert_eq!(target.color_at(1, 1).unwrap().a(), 0.0);
+    /// assert!(target.color_at(7, 1).unwrap().r() > 0.99);
+    /// ```
+    pub fn draw_batched<FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[(ClipPoint, V)],
+        indices: &[u32],
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask + Sync + Send,
+    {
+        check_indices(indices, vertices.len(), 3)?;
+        let threads = self.threads();
+        let pool = self.pool.clone();
+        let mut run = || {
+            let ctx = SetupContext::new(target, state);
+            vertices
+                .par_iter()
+                .map(|v| VertexInfo::new(v.0, &ctx))
+                .collect_into_vec(&mut self.projected);
+            draw_triangles(
+                target,
+                &ctx,
+                vertices,
+                &self.projected,
+                &mut self.chunks,
+                threads,
+                indices,
                 &fragment_shader,
             )
         };
@@ -182,105 +297,89 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         stats.vertices_shaded = vertices.len() as u64;
         Ok(stats)
     }
+}
 
-    fn draw_inner<I, VS, FS>(
-        &mut self,
-        target: &mut Target,
-        state: &PipelineState,
-        vertices: &[I],
-        indices: &[u32],
-        vs: &VS,
-        fs: &FS,
-    ) -> Stats
-    where
-        I: Sync,
-        VS: Fn(&I) -> (ClipPoint, V) + Sync + Send,
-        FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>> + Sync + Send,
-    {
-        let tiles = target.tile_count();
-        let ctx = SetupContext {
-            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
-            size: (target.width(), target.height()),
-            tiles_x: target.tiles_x(),
-            guard: guard_band(target.width(), target.height()),
-            state: *state,
-        };
-
-        // Vertex stage, in parallel, into the reused buffers: shading, then
-        // the per-vertex half of setup (outcodes, divide, viewport, snap).
-        vertices
-            .par_iter()
-            .map(|v| {
-                let shaded = vs(v);
-                let info = VertexInfo::new(shaded.0, &ctx);
-                (shaded, info)
-            })
-            .unzip_into_vecs(&mut self.shaded, &mut self.projected);
-
-        // Primitive assembly, clipping and setup, in parallel chunks.
-        let triangles = indices.len() / 3;
-        let n_chunks = triangles
-            .div_ceil(MIN_CHUNK)
-            .clamp(1, MAX_CHUNKS.min(4 * self.threads()));
-        let per_chunk = triangles.div_ceil(n_chunks).max(1);
-        while self.chunks.len() < n_chunks {
-            self.chunks.push(Chunk::new());
-        }
-        let shaded = &self.shaded;
-        let projected = &self.projected;
-        self.chunks[..n_chunks]
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(c, chunk)| {
-                let start = (c * per_chunk).min(triangles);
-                let end = ((c + 1) * per_chunk).min(triangles);
-                chunk.setup_range(&indices[3 * start..3 * end], shaded, projected, tiles, &ctx);
-            });
-
-        // Rasterization: tiles in parallel, each drawing its triangles in
-        // submission order (chunks are contiguous, in order).
-        let chunks = &self.chunks[..n_chunks];
-        let counts = target
-            .tiles_mut()
-            .into_par_iter()
-            .enumerate()
-            .map(|(t, mut tile)| {
-                let mut counts = TileCounts::default();
-                let enc = Srgb8Encoder::get();
-                for chunk in chunks {
-                    for &tri in &chunk.bins[t] {
-                        let setup = &chunk.tris[tri as usize];
-                        let v = setup.verts.map(|r| {
-                            let r = r as usize;
-                            if r < shaded.len() {
-                                &shaded[r].1
-                            } else {
-                                &chunk.extra[r - shaded.len()].1
-                            }
-                        });
-                        rasterize_in_tile(setup, v, &mut tile, state, fs, enc, &mut counts);
-                    }
-                }
-                counts
-            })
-            .reduce(TileCounts::default, |a, b| TileCounts {
-                shaded: a.shaded + b.shaded,
-                discarded: a.discarded + b.discarded,
-                written: a.written + b.written,
-            });
-
-        let mut stats = Stats {
-            vertices_shaded: vertices.len() as u64,
-            ..Stats::default()
-        };
-        for chunk in chunks {
-            stats.accumulate(&chunk.stats);
-        }
-        stats.fragments_shaded = counts.shaded;
-        stats.fragments_discarded = counts.discarded;
-        stats.fragments_written = counts.written;
-        stats
+/// Primitive assembly, clipping, setup, binning and tile rasterization of
+/// `indices` over the shaded vertices (`projected`: their [`VertexInfo`]).
+#[allow(clippy::too_many_arguments)]
+fn draw_triangles<V, FS>(
+    target: &mut Target,
+    ctx: &SetupContext,
+    shaded: &[ClipVertex<V>],
+    projected: &[VertexInfo],
+    chunks: &mut Vec<Chunk<V>>,
+    threads: usize,
+    indices: &[u32],
+    fs: &FS,
+) -> Stats
+where
+    V: Affine + Send + Sync,
+    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask + Sync + Send,
+{
+    let tiles = target.tile_count();
+    let state = &ctx.state;
+    // Primitive assembly, clipping and setup, in parallel chunks.
+    let triangles = indices.len() / 3;
+    let n_chunks = triangles
+        .div_ceil(MIN_CHUNK)
+        .clamp(1, MAX_CHUNKS.min(4 * threads));
+    let per_chunk = triangles.div_ceil(n_chunks).max(1);
+    while chunks.len() < n_chunks {
+        chunks.push(Chunk::new());
     }
+    chunks[..n_chunks]
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(c, chunk)| {
+            let start = (c * per_chunk).min(triangles);
+            let end = ((c + 1) * per_chunk).min(triangles);
+            chunk.setup_range(&indices[3 * start..3 * end], shaded, projected, tiles, ctx);
+        });
+
+    // Rasterization: tiles in parallel, each drawing its triangles in
+    // submission order (chunks are contiguous, in order).
+    let chunks = &chunks[..n_chunks];
+    let counts = target
+        .tiles_mut()
+        .into_par_iter()
+        .enumerate()
+        .map(|(t, mut tile)| {
+            let mut counts = TileCounts::default();
+            let enc = Srgb8Encoder::get();
+            let mut batch = None;
+            for chunk in chunks {
+                for &tri in &chunk.bins[t] {
+                    let setup = &chunk.tris[tri as usize];
+                    let v = setup.verts.map(|r| {
+                        let r = r as usize;
+                        if r < shaded.len() {
+                            &shaded[r].1
+                        } else {
+                            &chunk.extra[r - shaded.len()].1
+                        }
+                    });
+                    rasterize_in_tile(setup, v, &mut tile, state, fs, enc, &mut counts, &mut batch);
+                }
+            }
+            counts
+        })
+        .reduce(TileCounts::default, |a, b| TileCounts {
+            shaded: a.shaded + b.shaded,
+            discarded: a.discarded + b.discarded,
+            written: a.written + b.written,
+        });
+
+    let mut stats = Stats {
+        vertices_shaded: shaded.len() as u64,
+        ..Stats::default()
+    };
+    for chunk in chunks {
+        stats.accumulate(&chunk.stats);
+    }
+    stats.fragments_shaded = counts.shaded;
+    stats.fragments_discarded = counts.discarded;
+    stats.fragments_written = counts.written;
+    stats
 }
 
 /// What setup needs of a vertex, computed once per vertex.
@@ -320,6 +419,18 @@ struct SetupContext {
     tiles_x: u32,
     guard: f32,
     state: PipelineState,
+}
+
+impl SetupContext {
+    fn new(target: &Target, state: &PipelineState) -> Self {
+        Self {
+            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
+            size: (target.width(), target.height()),
+            tiles_x: target.tiles_x(),
+            guard: guard_band(target.width(), target.height()),
+            state: *state,
+        }
+    }
 }
 
 impl<V: Affine> Chunk<V> {

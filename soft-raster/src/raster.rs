@@ -1,12 +1,21 @@
 //! Edge-function rasterization of one triangle within one tile, with
-//! interpolation, early depth test, fragment shading and output merge.
+//! interpolation, early depth test, batched fragment shading and output
+//! merge.
+//!
+//! The fragments of a row span (one triangle, one row of one tile, at most
+//! [`TILE`] pixels) that pass the depth test are collected into a
+//! [`FragmentBatch`]-shaped buffer and shaded by one call of the batch
+//! fragment shader, then merged in order. A dynamically dispatched shader
+//! (a `DynProgram`) therefore costs one virtual call per span, not per
+//! fragment.
 
+use shaders::FragmentInput;
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
 
 use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
 use crate::setup::{HALF, ONE, TriSetup};
 use crate::state::{Interpolation, PipelineState};
-use crate::target::{ColorTileMut, TileMut, in_tile};
+use crate::target::{ColorTileMut, TILE, TileMut, in_tile};
 
 /// What a fragment shader sees.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,6 +30,47 @@ pub struct Fragment<V> {
     pub varyings: V,
 }
 
+/// Which fragments of a batch a batch fragment shader discards: bit `i` set
+/// means fragment `i` is dropped (no depth or colour write). Batches hold at
+/// most [`TILE`] ≤ 64 fragments; bits at or past the batch length are
+/// ignored.
+pub type DiscardMask = u64;
+
+/// Most fragments in one batch: one row of one tile.
+pub const MAX_BATCH: usize = TILE as usize;
+const _: () = assert!(MAX_BATCH <= DiscardMask::BITS as usize);
+// In-tile pixel indices fit the batch's `u16`s.
+const _: () = assert!(TILE * TILE <= 1 << 16);
+
+/// The fragments of one row span that passed the depth test, in structure
+/// of arrays: the batch shader reads `inputs[..len]` and `varyings[..len]`
+/// and writes `colors[..len]`; `index` is where each goes in the tile.
+pub(crate) struct Batch<V> {
+    len: usize,
+    index: [u16; MAX_BATCH],
+    inputs: [FragmentInput; MAX_BATCH],
+    varyings: [V; MAX_BATCH],
+    colors: [Color<LinearRgba>; MAX_BATCH],
+}
+
+impl<V: Copy> Batch<V> {
+    /// An empty batch; `fill` only initializes the unused slots.
+    #[inline]
+    pub(crate) fn new(fill: V) -> Self {
+        Self {
+            len: 0,
+            index: [0; MAX_BATCH],
+            inputs: [FragmentInput {
+                position: Point2::new(0.0, 0.0),
+                depth: 0.0,
+                front_facing: false,
+            }; MAX_BATCH],
+            varyings: [fill; MAX_BATCH],
+            colors: [Color::<LinearRgba>::TRANSPARENT; MAX_BATCH],
+        }
+    }
+}
+
 /// Counters from one tile.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct TileCounts {
@@ -29,7 +79,9 @@ pub(crate) struct TileCounts {
     pub written: u64,
 }
 
-/// Rasterizes `t` (vertex varyings `v`) into `tile`.
+/// Rasterizes `t` (vertex varyings `v`) into `tile`, shading through
+/// `batch` (created at the first covered pixel of the tile).
+#[allow(clippy::too_many_arguments)]
 #[inline]
 pub(crate) fn rasterize_in_tile<V, FS>(
     t: &TriSetup,
@@ -39,9 +91,10 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     fs: &FS,
     enc: Srgb8Encoder,
     counts: &mut TileCounts,
+    batch: &mut Option<Batch<V>>,
 ) where
     V: Affine,
-    FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
+    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask,
 {
     let x0 = t.min_x.max(tile.x0);
     let x1 = t.max_x.min(tile.x1 - 1);
@@ -66,11 +119,15 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             for x in x0..=x1 {
                 if (e[0] + ed.bias[0]) | (e[1] + ed.bias[1]) | (e[2] + ed.bias[2]) >= 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
-                    shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
+                    let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
+                    test_pixel(t, interp, tile, state, batch, x, y, e);
                 }
                 e[0] += step[0];
                 e[1] += step[1];
                 e[2] += step[2];
+            }
+            if let Some(batch) = batch {
+                flush(batch, tile, state, fs, enc, counts);
             }
             continue;
         }
@@ -104,11 +161,13 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             e[2] + k0 * step[2],
         ];
         let interp = interp.get_or_insert_with(|| Interp::new(v));
+        let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
         let (mut x, last) = (x0 + k0 as u32, x0 + k1 as u32);
         // Four pixels at a time: barycentrics, depth and the depth test in
         // glam's SIMD `Vec4` lanes (the same f32 operations as the scalar
-        // path, so the same bits), then shading for the lanes that passed.
-        // The four pixels are adjacent in the tile's row-major storage.
+        // path, so the same bits), then interpolation for the lanes that
+        // passed. The four pixels are adjacent in the tile's row-major
+        // storage.
         while x + 3 <= last {
             let lanes = |i: usize| {
                 glam::Vec4::new(
@@ -128,19 +187,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 let k = pass.trailing_zeros() as usize;
                 pass &= pass - 1;
                 let l = [l0[k], l1[k], l2[k]];
-                shade_fragment(
-                    t,
-                    interp,
-                    tile,
-                    state,
-                    fs,
-                    enc,
-                    counts,
-                    x + k as u32,
-                    y,
-                    l,
-                    depth[k],
-                );
+                push_fragment(t, interp, state, batch, x + k as u32, y, l, depth[k]);
             }
             for (ei, si) in e.iter_mut().zip(step) {
                 *ei += 4 * si;
@@ -148,12 +195,13 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             x += 4;
         }
         while x <= last {
-            shade_pixel(t, interp, tile, state, fs, enc, counts, x, y, e);
+            test_pixel(t, interp, tile, state, batch, x, y, e);
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
             x += 1;
         }
+        flush(batch, tile, state, fs, enc, counts);
     }
 }
 
@@ -204,23 +252,20 @@ impl<V: Affine> Interp<V> {
     }
 }
 
+/// The depth test of one pixel from its edge values `e`; a passing
+/// fragment joins the batch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn shade_pixel<V, FS>(
+fn test_pixel<V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
-    tile: &mut TileMut<'_>,
+    tile: &TileMut<'_>,
     state: &PipelineState,
-    fs: &FS,
-    enc: Srgb8Encoder,
-    counts: &mut TileCounts,
+    batch: &mut Batch<V>,
     x: u32,
     y: u32,
     e: [i64; 3],
-) where
-    V: Affine,
-    FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
-{
+) {
     // Screen-space barycentrics from the exact edge values; the third from
     // its own edge value, not 1 − l1 − l2, so it is never negative inside.
     let l = [
@@ -232,30 +277,23 @@ fn shade_pixel<V, FS>(
     if !state.depth_compare.passes(depth, tile.depth[in_tile(x, y)]) {
         return;
     }
-    shade_fragment(t, interp, tile, state, fs, enc, counts, x, y, l, depth);
+    push_fragment(t, interp, state, batch, x, y, l, depth);
 }
 
-/// Shades a fragment that passed the depth test, from its screen-space
-/// barycentrics `l` and depth, and merges it into the tile.
+/// Interpolates the varyings of a fragment that passed the depth test,
+/// from its screen-space barycentrics `l`, and appends it to the batch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn shade_fragment<V, FS>(
+fn push_fragment<V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
-    tile: &mut TileMut<'_>,
     state: &PipelineState,
-    fs: &FS,
-    enc: Srgb8Encoder,
-    counts: &mut TileCounts,
+    batch: &mut Batch<V>,
     x: u32,
     y: u32,
     [l0, l1, l2]: [f32; 3],
     depth: f32,
-) where
-    V: Affine,
-    FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
-{
-    let i = in_tile(x, y);
+) {
     let varyings = match state.interpolation {
         Interpolation::Perspective => {
             let q0 = l0 * t.inv_w[0];
@@ -267,23 +305,57 @@ fn shade_fragment<V, FS>(
         Interpolation::Linear => interp.at(l1, l2),
         Interpolation::Flat => interp.v0,
     };
-    let fragment = Fragment {
+    // A span lies in one row of one tile: never more than MAX_BATCH.
+    let n = batch.len;
+    batch.index[n] = in_tile(x, y) as u16;
+    batch.inputs[n] = FragmentInput {
         position: Point2::new(x as f32 + 0.5, y as f32 + 0.5),
         depth,
         front_facing: t.front_facing,
-        varyings,
     };
-    counts.shaded += 1;
-    let Some(color) = fs(&fragment) else {
-        counts.discarded += 1;
+    batch.varyings[n] = varyings;
+    batch.len = n + 1;
+}
+
+/// Shades the batch with one call of `fs` and merges the fragments it kept
+/// into the tile in order (depth write, then blend), leaving it empty.
+#[inline(always)]
+fn flush<V, FS>(
+    batch: &mut Batch<V>,
+    tile: &mut TileMut<'_>,
+    state: &PipelineState,
+    fs: &FS,
+    enc: Srgb8Encoder,
+    counts: &mut TileCounts,
+) where
+    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask,
+{
+    let n = batch.len;
+    if n == 0 {
         return;
-    };
-    if state.depth_write {
-        tile.depth[i] = depth;
     }
-    match &mut tile.color {
-        ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
-        ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+    batch.len = 0;
+    let discard = fs(
+        &batch.inputs[..n],
+        &batch.varyings[..n],
+        &mut batch.colors[..n],
+    ) & (DiscardMask::MAX >> (DiscardMask::BITS as usize - n));
+    let discarded = u64::from(discard.count_ones());
+    counts.shaded += n as u64;
+    counts.discarded += discarded;
+    counts.written += n as u64 - discarded;
+    for k in 0..n {
+        if discard >> k & 1 != 0 {
+            continue;
+        }
+        let i = batch.index[k] as usize;
+        if state.depth_write {
+            tile.depth[i] = batch.inputs[k].depth;
+        }
+        let color = batch.colors[k];
+        match &mut tile.color {
+            ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
+            ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+        }
     }
-    counts.written += 1;
 }
