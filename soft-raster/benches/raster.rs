@@ -14,6 +14,11 @@
 //!   layer passes the depth test (16 shaded fragments per pixel);
 //!   `front_to_back`: all but the first fail the early depth test.
 //!   Throughput in covered pixels (16 per pixel).
+//! * `bunny/WxH`: the Stanford bunny (Blinn–Phong, two lights) at 640×480
+//!   and 1920×1080.
+//! * `per_fragment/…`: [`Rasterizer::draw`] directly, with a per-fragment
+//!   closure that returns the interpolated colour (the API's overhead, not
+//!   a shader's): the 16 back-to-front quads and the 100k sphere at 640×480.
 //! * `vertex/…`: one million tiny triangles (a 1000 × 500 grid over the
 //!   whole 640×480 screen, ≈0.3 px² each), seen from the front (`tiny`) or
 //!   from behind (`culled`, all back faces). Throughput in triangles.
@@ -22,12 +27,13 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use shaders::Scene;
-use soft_raster::SoftBackend;
+use shaders::{Scene, Vertex};
+use soft_raster::{ColorFormat, PipelineState, Rasterizer, SoftBackend, Target};
+use typed_math::linear_rgba;
 
 #[path = "common/mod.rs"]
 mod scenes;
-use scenes::{distance_for, grid, quads, sphere};
+use scenes::{bunny, distance_for, grid, quads, sphere};
 
 fn triangles(scene: &Scene) -> u64 {
     scene
@@ -140,5 +146,73 @@ fn vertex_rate(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sphere_classic, sphere_fill, fill_rate, vertex_rate);
+fn bunny_rate(c: &mut Criterion) {
+    let mut g = c.benchmark_group("bunny");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    for (w, h) in [(640u32, 480u32), (1920, 1080)] {
+        let scene = bunny(w, h);
+        let tris = triangles(&scene);
+        bench_scene(
+            &mut g,
+            BenchmarkId::from_parameter(format!("{w}x{h}")),
+            &scene,
+            Throughput::Elements(tris),
+        );
+    }
+    g.finish();
+}
+
+fn per_fragment(c: &mut Criterion) {
+    let mut g = c.benchmark_group("per_fragment");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    let d = distance_for(0.87);
+    for (name, scene) in [
+        ("quads_back_to_front", quads(16, true, 640, 480)),
+        ("sphere_100k", sphere(316, 158, d, 640, 480)),
+    ] {
+        let frame = scene.frame_uniforms().expect("frame");
+        let instance = scene
+            .instance_uniforms(frame.world_to_clip)
+            .expect("instances")[0];
+        let mesh = &scene.instances[0].mesh;
+        let vertices = mesh.vertices();
+        let (w, h) = (scene.camera.width, scene.camera.height);
+        let mut target = Target::new(w, h, ColorFormat::Rgba8Srgb).expect("target");
+        let mut raster = Rasterizer::new();
+        let state = PipelineState::default();
+        let mut draw = |target: &mut Target| {
+            target.clear(linear_rgba(0.0, 0.0, 0.0, 1.0), 1.0);
+            raster
+                .draw(
+                    target,
+                    &state,
+                    &vertices,
+                    mesh.indices(),
+                    |v: &Vertex| {
+                        let color = linear_rgba(v.uv.x(), v.uv.y(), 0.5, 1.0);
+                        (instance.model_to_clip * v.position, color)
+                    },
+                    |f| Some(f.varyings),
+                )
+                .expect("draw")
+        };
+        draw(&mut target);
+        g.bench_function(name, |b| b.iter(|| black_box(draw(&mut target))));
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    sphere_classic,
+    sphere_fill,
+    fill_rate,
+    bunny_rate,
+    per_fragment,
+    vertex_rate
+);
 criterion_main!(benches);

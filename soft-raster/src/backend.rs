@@ -10,7 +10,6 @@ use std::sync::Arc;
 use shaders::{
     Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError, VaryingBlock, Vertex,
 };
-use typed_math::ClipPoint;
 
 use crate::error::DrawError;
 use crate::pipeline::Rasterizer;
@@ -64,8 +63,9 @@ impl From<SoftError> for RenderError {
     }
 }
 
-/// The CPU backend. Keeps its target, rasterizer buffers, interleaved
-/// vertex buffers (per [`MeshId`]) and shaded-vertex buffer between frames.
+/// The CPU backend. Keeps its target, rasterizer buffers and interleaved
+/// vertex buffers (per [`MeshId`]) between frames; shaded vertices depend
+/// on program, parameters and instance, so they are shaded every draw.
 ///
 /// ```
 /// use std::sync::Arc;
@@ -87,9 +87,6 @@ pub struct SoftBackend {
     raster: Rasterizer<VaryingBlock>,
     target: Option<Target>,
     vertices: HashMap<MeshId, Arc<Vec<Vertex>>>,
-    /// The current instance's vertices after its program's vertex stage
-    /// (they depend on program, parameters and instance, so not cached).
-    shaded: Vec<(ClipPoint, VaryingBlock)>,
     last_stats: Stats,
 }
 
@@ -113,7 +110,6 @@ impl SoftBackend {
             raster,
             target: None,
             vertices: HashMap::new(),
-            shaded: Vec::new(),
             last_stats: Stats::default(),
         }
     }
@@ -149,13 +145,12 @@ impl SoftBackend {
             let state = PipelineState::from_raster(material.raster_state());
             let program = material.program();
             let params = material.params_bytes();
-            self.shaded.clear();
-            program.shade_vertices(&frame, uniforms, params, &vertices, &mut self.shaded);
             let s = self.raster.draw_batched(
                 target,
                 &state,
-                &self.shaded,
+                &vertices,
                 instance.mesh.indices(),
+                |batch, out| program.shade_vertices(&frame, uniforms, params, batch, out),
                 |inputs, varyings, out| {
                     program.shade_fragments(
                         &frame,

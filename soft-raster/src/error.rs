@@ -38,6 +38,14 @@ pub enum DrawError {
     },
     /// A thread pool could not be built.
     ThreadPool(String),
+    /// A batch vertex shader appended another number of vertices than it
+    /// was given.
+    VertexShaderOutput {
+        /// Vertices in the batch.
+        expected: usize,
+        /// Vertices appended.
+        got: usize,
+    },
 }
 
 impl fmt::Display for DrawError {
@@ -67,6 +75,10 @@ impl fmt::Display for DrawError {
                 write!(f, "not enough memory for a {width}×{height} render target")
             }
             Self::ThreadPool(msg) => write!(f, "cannot create the rasterizer's thread pool: {msg}"),
+            Self::VertexShaderOutput { expected, got } => write!(
+                f,
+                "the vertex shader returned {got} vertices for a batch of {expected}"
+            ),
         }
     }
 }

@@ -3,6 +3,8 @@
 //! file named after it; this one wires them together and owns the buffers
 //! reused from frame to frame.
 
+use std::sync::{Mutex, TryLockError};
+
 use rayon::prelude::*;
 use shaders::FragmentInput;
 use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
@@ -77,7 +79,14 @@ pub struct Rasterizer<V> {
     /// the vertex.
     projected: Vec<VertexInfo>,
     chunks: Vec<Chunk<V>>,
+    /// Per worker thread: the output of one batch vertex shader call
+    /// ([`VERTEX_BATCH`] vertices), copied into `shaded` from there.
+    vertex_scratch: Vec<Mutex<Vec<ClipVertex<V>>>>,
 }
+
+/// Vertices per call of a batch vertex shader
+/// ([`Rasterizer::draw_batched`]).
+pub const VERTEX_BATCH: usize = 1024;
 
 impl<V: Affine + Send + Sync> Default for Rasterizer<V> {
     fn default() -> Self {
@@ -93,6 +102,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
             shaded: Vec::new(),
             projected: Vec::new(),
             chunks: Vec::new(),
+            vertex_scratch: Vec::new(),
         }
     }
 
@@ -108,6 +118,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
             shaded: Vec::new(),
             projected: Vec::new(),
             chunks: Vec::new(),
+            vertex_scratch: Vec::new(),
         })
     }
 
@@ -193,18 +204,26 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         })
     }
 
-    /// Draws indexed triangles of already shaded vertices (clip-space
-    /// position and varyings) with a batch fragment shader.
+    /// Draws indexed triangles with a batch vertex shader and a batch
+    /// fragment shader.
+    ///
+    /// `vertex_shader(vertices, out)` appends the clip-space position and
+    /// varyings of each of `vertices` (at most [`VERTEX_BATCH`], in order)
+    /// to `out`; the calls run in parallel. Appending another number of
+    /// vertices is [`DrawError::VertexShaderOutput`].
     ///
     /// `fragment_shader(inputs, varyings, colors)` shades a batch of
     /// fragments: all three slices have the same length (1 to
-    /// [`MAX_BATCH`](crate::MAX_BATCH)); it writes `colors[i]` for the fragment with
-    /// `inputs[i]` and `varyings[i]` and returns the [`DiscardMask`] of the
-    /// fragments to drop (0 to keep all). A batch holds the fragments of one
-    /// triangle in one row of one tile that passed the depth test, in
-    /// increasing x (not necessarily adjacent), so a wide shader can take
-    /// them several at a time. One call per batch: a dynamically dispatched
-    /// shader costs one virtual call per span, not per fragment. Errors and
+    /// [`MAX_BATCH`](crate::MAX_BATCH)); it writes `colors[i]` for the
+    /// fragment with `inputs[i]` and `varyings[i]` and returns the
+    /// [`DiscardMask`] of the fragments to drop (0 to keep all). A batch
+    /// holds the fragments of one triangle in one row of one tile that
+    /// passed the depth test, in increasing x (not necessarily adjacent),
+    /// so a wide shader can take them several at a time.
+    ///
+    /// A dynamically dispatched shader (such as a `shaders::DynProgram`)
+    /// therefore costs one virtual call per [`VERTEX_BATCH`] vertices and
+    /// one per row span, never one per vertex or fragment. Errors and
     /// culling as in [`draw`](Rasterizer::draw).
     ///
     /// ```
@@ -212,6 +231,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     /// use soft_raster::{ColorFormat, PipelineState, Rasterizer, Target};
     /// use typed_math::{linear_rgba, ClipPoint, Color, LinearRgba};
     ///
+    /// // One triangle covering the target; the varying is 1 at its right corner.
     /// let vertices = [
     ///     (ClipPoint::new(-1.0, -1.0, 0.5, 1.0), 0.0f32),
     ///     (ClipPoint::new(3.0, -1.0, 0.5, 1.0), 1.0),
@@ -220,6 +240,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     /// let mut target = Target::new(8, 8, ColorFormat::Rgba8Srgb).unwrap();
     /// let stats = Rasterizer::new()
     ///     .draw_batched(&mut target, &PipelineState::default(), &vertices, &[0, 1, 2],
+    ///         |batch: &[(ClipPoint, f32)], out: &mut Vec<(ClipPoint, f32)>| out.extend_from_slice(batch),
     ///         |inputs: &[FragmentInput], v: &[f32], out: &mut [Color<LinearRgba>]| {
     ///             for (o, v) in out.iter_mut().zip(v) {
     ///                 *o = linear_rgba(1.0, *v, 0.0, 1.0);
@@ -234,15 +255,18 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     /// assert_eq!(target.color_at(1, 1).unwrap().a(), 0.0);
     /// assert!(target.color_at(7, 1).unwrap().r() > 0.99);
     /// ```
-    pub fn draw_batched<FS>(
+    pub fn draw_batched<I, VS, FS>(
         &mut self,
         target: &mut Target,
         state: &PipelineState,
-        vertices: &[(ClipPoint, V)],
+        vertices: &[I],
         indices: &[u32],
+        vertex_shader: VS,
         fragment_shader: FS,
     ) -> Result<Stats, DrawError>
     where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
         FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask + Sync + Send,
     {
         check_indices(indices, vertices.len(), 3)?;
@@ -250,25 +274,88 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         let pool = self.pool.clone();
         let mut run = || {
             let ctx = SetupContext::new(target, state);
-            vertices
+            let n = vertices.len();
+            self.shade_batched(vertices, &vertex_shader, threads)?;
+            let shaded = &self.shaded[..n];
+            shaded
                 .par_iter()
                 .map(|v| VertexInfo::new(v.0, &ctx))
                 .collect_into_vec(&mut self.projected);
-            draw_triangles(
+            Ok(draw_triangles(
                 target,
                 &ctx,
-                vertices,
+                shaded,
                 &self.projected,
                 &mut self.chunks,
                 threads,
                 indices,
                 &fragment_shader,
-            )
+            ))
         };
-        Ok(match pool {
+        match pool {
             Some(pool) => pool.install(run),
             None => run(),
-        })
+        }
+    }
+
+    /// Runs the batch vertex shader over `vertices` into
+    /// `self.shaded[..vertices.len()]`: in parallel through the per-thread
+    /// scratch buffers once `shaded` is long enough (it never shrinks), on
+    /// this thread straight into it the first time.
+    fn shade_batched<I, VS>(
+        &mut self,
+        vertices: &[I],
+        vs: &VS,
+        threads: usize,
+    ) -> Result<(), DrawError>
+    where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
+    {
+        let check = |expected: usize, got: usize| {
+            if expected == got {
+                Ok(())
+            } else {
+                Err(DrawError::VertexShaderOutput { expected, got })
+            }
+        };
+        if self.shaded.len() < vertices.len() {
+            self.shaded.clear();
+            for batch in vertices.chunks(VERTEX_BATCH) {
+                let before = self.shaded.len();
+                vs(batch, &mut self.shaded);
+                check(batch.len(), self.shaded.len() - before)?;
+            }
+            return Ok(());
+        }
+        while self.vertex_scratch.len() < threads {
+            self.vertex_scratch
+                .push(Mutex::new(Vec::with_capacity(VERTEX_BATCH)));
+        }
+        let scratch = &self.vertex_scratch;
+        self.shaded[..vertices.len()]
+            .par_chunks_mut(VERTEX_BATCH)
+            .zip(vertices.par_chunks(VERTEX_BATCH))
+            .try_for_each(|(out, batch)| {
+                let mut local = Vec::new();
+                // Each worker has its own buffer. `try_lock`: a shader that
+                // runs rayon itself may make its worker take another batch
+                // while the buffer is held; that batch, and a thread outside
+                // the pool, get a fresh one.
+                let mut guard = rayon::current_thread_index()
+                    .and_then(|i| scratch.get(i))
+                    .and_then(|m| match m.try_lock() {
+                        Ok(g) => Some(g),
+                        Err(TryLockError::Poisoned(p)) => Some(p.into_inner()),
+                        Err(TryLockError::WouldBlock) => None,
+                    });
+                let buf = guard.as_deref_mut().unwrap_or(&mut local);
+                buf.clear();
+                vs(batch, buf);
+                check(batch.len(), buf.len())?;
+                out.copy_from_slice(buf);
+                Ok(())
+            })
     }
 
     /// Draws indexed line segments (two indices each) into `target`, with

@@ -1,6 +1,7 @@
 //! The benchmark scenes, shared by `benches/raster.rs` (criterion) and
 //! `examples/frametime.rs` (quick A/B timing): Lambert, one directional
-//! light, depth test, back-face culling.
+//! light, depth test, back-face culling; and the bunny (Blinn–Phong, a
+//! directional and a point light).
 
 use std::sync::Arc;
 
@@ -84,4 +85,39 @@ pub fn grid(angle: f32) -> Scene {
     let half_w = half_h * w as f32 / h as f32;
     let mesh = generate::plane(2.0 * half_w, 2.0 * half_h, 1000, 500).expect("grid");
     lit_scene(camera(3.0, w, h), mesh, Mat4::rotate_x(degs(angle)))
+}
+
+/// The Stanford bunny (Blinn–Phong) filling most of a `w`×`h` view, lit by
+/// a directional and a point light.
+pub fn bunny(w: u32, h: u32) -> Scene {
+    let mesh = shaders::load_obj(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shaders/assets/bunny.obj"
+    ))
+    .expect("bunny");
+    let camera = Camera::look_at(
+        Point3::new(0.0, 1.0, 3.2),
+        Point3::new(0.0, 0.0, 0.0),
+        degs(FOV_DEG),
+        w,
+        h,
+    )
+    .expect("camera");
+    let mut scene = Scene::new(camera);
+    scene.add_light(Light::Directional {
+        direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).expect("light direction"),
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 1.0,
+    });
+    scene.add_light(Light::Point {
+        position: Point3::new(2.0, 2.0, 2.0),
+        color: linear_rgb(0.3, 0.5, 1.0),
+        intensity: 6.0,
+    });
+    scene.add(Instance {
+        mesh: Arc::new(mesh),
+        transform: Mat4::IDENTITY,
+        material: Material::new(Shading::BlinnPhong, linear_rgba(0.8, 0.7, 0.6, 1.0)),
+    });
+    scene
 }
