@@ -1,7 +1,9 @@
 //! [`shaders::Backend`] on the CPU: a whole [`Scene`] to an [`Image`] in one
 //! call, every instance drawn by its material's [`shaders::Program`] run
-//! natively (one virtual call per draw for the vertex stage, one per batch
-//! of fragments for the fragment stage).
+//! natively through [`Rasterizer::draw_batched`]: one virtual call per
+//! [`VERTEX_BATCH`](crate::pipeline::VERTEX_BATCH) vertices (the batches
+//! shade in parallel) and one per row span of fragments, never one per
+//! vertex or fragment.
 
 use std::collections::HashMap;
 use std::fmt;

@@ -275,12 +275,8 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         let mut run = || {
             let ctx = SetupContext::new(target, state);
             let n = vertices.len();
-            self.shade_batched(vertices, &vertex_shader, threads)?;
+            self.shade_batched(vertices, &vertex_shader, threads, &ctx)?;
             let shaded = &self.shaded[..n];
-            shaded
-                .par_iter()
-                .map(|v| VertexInfo::new(v.0, &ctx))
-                .collect_into_vec(&mut self.projected);
             Ok(draw_triangles(
                 target,
                 &ctx,
@@ -299,14 +295,16 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     }
 
     /// Runs the batch vertex shader over `vertices` into
-    /// `self.shaded[..vertices.len()]`: in parallel through the per-thread
-    /// scratch buffers once `shaded` is long enough (it never shrinks), on
-    /// this thread straight into it the first time.
+    /// `self.shaded[..vertices.len()]` and their [`VertexInfo`] into
+    /// `self.projected`: in parallel through the per-thread scratch buffers
+    /// once `shaded` is long enough (it never shrinks), on this thread
+    /// straight into it the first time.
     fn shade_batched<I, VS>(
         &mut self,
         vertices: &[I],
         vs: &VS,
         threads: usize,
+        ctx: &SetupContext,
     ) -> Result<(), DrawError>
     where
         I: Sync,
@@ -326,8 +324,14 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                 vs(batch, &mut self.shaded);
                 check(batch.len(), self.shaded.len() - before)?;
             }
+            self.shaded
+                .par_iter()
+                .map(|v| VertexInfo::new(v.0, ctx))
+                .collect_into_vec(&mut self.projected);
             return Ok(());
         }
+        // Overwritten below, like `shaded`.
+        self.projected.resize(vertices.len(), VertexInfo::NONE);
         while self.vertex_scratch.len() < threads {
             self.vertex_scratch
                 .push(Mutex::new(Vec::with_capacity(VERTEX_BATCH)));
@@ -335,8 +339,9 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         let scratch = &self.vertex_scratch;
         self.shaded[..vertices.len()]
             .par_chunks_mut(VERTEX_BATCH)
+            .zip(self.projected.par_chunks_mut(VERTEX_BATCH))
             .zip(vertices.par_chunks(VERTEX_BATCH))
-            .try_for_each(|(out, batch)| {
+            .try_for_each(|((out, info), batch)| {
                 let mut local = Vec::new();
                 // Each worker has its own buffer. `try_lock`: a shader that
                 // runs rayon itself may make its worker take another batch
@@ -353,7 +358,10 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                 buf.clear();
                 vs(batch, buf);
                 check(batch.len(), buf.len())?;
-                out.copy_from_slice(buf);
+                for ((o, i), v) in out.iter_mut().zip(info).zip(buf.iter()) {
+                    *o = *v;
+                    *i = VertexInfo::new(v.0, ctx);
+                }
                 Ok(())
             })
     }
@@ -482,6 +490,14 @@ struct VertexInfo {
 }
 
 impl VertexInfo {
+    /// A placeholder, overwritten before use.
+    const NONE: Self = Self {
+        finite: false,
+        view: 0,
+        guard: 0,
+        projected: None,
+    };
+
     #[inline(always)]
     fn new(p: ClipPoint, ctx: &SetupContext) -> Self {
         let finite = p.is_finite();
