@@ -1,12 +1,17 @@
 //! [`shaders::Backend`] on the CPU: a whole [`Scene`] to an [`Image`] in one
-//! call, with the shading models' CPU functions.
+//! call, every instance drawn by its material's [`shaders::Program`] run
+//! natively through [`Rasterizer::draw_batched`]: one virtual call per
+//! [`VERTEX_BATCH`](crate::pipeline::VERTEX_BATCH) vertices (the batches
+//! shade in parallel) and one per row span of fragments, never one per
+//! vertex or fragment.
 
 use std::collections::HashMap;
 use std::fmt;
 use std::sync::Arc;
 
-use shaders::shading::{self, Varyings};
-use shaders::{Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError, Vertex};
+use shaders::{
+    Backend, Image, ImageError, MeshId, RenderError, Scene, SceneError, VaryingBlock, Vertex,
+};
 
 use crate::error::DrawError;
 use crate::pipeline::Rasterizer;
@@ -61,7 +66,8 @@ impl From<SoftError> for RenderError {
 }
 
 /// The CPU backend. Keeps its target, rasterizer buffers and interleaved
-/// vertex buffers (per [`MeshId`]) between frames.
+/// vertex buffers (per [`MeshId`]) between frames; shaded vertices depend
+/// on program, parameters and instance, so they are shaded every draw.
 ///
 /// ```
 /// use std::sync::Arc;
@@ -80,7 +86,7 @@ impl From<SoftError> for RenderError {
 /// assert_eq!((image.width(), image.height()), (64, 48));
 /// ```
 pub struct SoftBackend {
-    raster: Rasterizer<Varyings>,
+    raster: Rasterizer<VaryingBlock>,
     target: Option<Target>,
     vertices: HashMap<MeshId, Arc<Vec<Vertex>>>,
     last_stats: Stats,
@@ -101,7 +107,7 @@ impl SoftBackend {
     pub fn with_threads(threads: usize) -> Result<Self, DrawError> {
         Ok(Self::with_rasterizer(Rasterizer::with_threads(threads)?))
     }
-    fn with_rasterizer(raster: Rasterizer<Varyings>) -> Self {
+    fn with_rasterizer(raster: Rasterizer<VaryingBlock>) -> Self {
         Self {
             raster,
             target: None,
@@ -139,23 +145,25 @@ impl SoftBackend {
                 .clone();
             let material = &instance.material;
             let state = PipelineState::from_raster(material.raster_state());
-            let stage = shading::VertexStage::new(uniforms);
-            let texture = material.texture.as_deref();
-            let s = self.raster.draw(
+            let program = material.program();
+            let params = material.params_bytes();
+            let s = self.raster.draw_batched(
                 target,
                 &state,
                 &vertices,
                 instance.mesh.indices(),
-                |v| stage.run(v),
-                |f| {
-                    Some(shading::fragment(
-                        material.shading,
+                |batch, out| program.shade_vertices(&frame, uniforms, params, batch, out),
+                |inputs, varyings, out| {
+                    program.shade_fragments(
                         &frame,
                         uniforms,
-                        texture,
-                        &f.varyings,
-                        f.depth,
-                    ))
+                        params,
+                        &material.textures,
+                        inputs,
+                        varyings,
+                        out,
+                    );
+                    0
                 },
             )?;
             stats.accumulate(&s);
