@@ -76,8 +76,14 @@ pub mod toon {
             let n = unit_normal(v.world_normal);
             let light: Lighting = light_surface(frame, instance, v.world_position, n, false);
             let level = (light.diffuse.r() + light.diffuse.g() + light.diffuse.b()) / 3.0;
+            // Bands with a narrow smooth step between them (a tenth of a
+            // band): no aliasing at the band edges, and no jump of a whole
+            // band where two renderers round a value on an edge differently.
             let bands = material.bands.max(1.0);
-            let banded = (level * bands).floor() / bands;
+            let x = level * bands;
+            let step = x.floor();
+            let t = ((x - step - 0.9) / 0.1).clamp(0.0, 1.0);
+            let banded = (step + t * t * (3.0 - 2.0 * t)) / bands;
             let to_eye = safe_normalize(frame.camera_position - v.world_position);
             let facing = n.dot(to_eye).max(0.0);
             let rim = (1.0 - facing).powf(material.rim_power);

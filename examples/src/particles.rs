@@ -32,7 +32,13 @@ fn sprites_scene(camera: Camera, sprites: &[Sprite]) -> Result<Scene, RenderErro
 /// `count` sprites uniformly distributed in a ball of radius 1.5, coloured
 /// by where they are.
 pub fn particle_ball(width: u32, height: u32, count: usize) -> Result<Scene, RenderError> {
-    let camera = Camera::look_at(Point3::new(0.0, 0.8, 4.5), Point3::ORIGIN, degs(45.0), width, height)?;
+    let camera = Camera::look_at(
+        Point3::new(0.0, 0.8, 4.5),
+        Point3::ORIGIN,
+        degs(45.0),
+        width,
+        height,
+    )?;
     let ball = InSphere(Sphere {
         center: Point3::<World>::ORIGIN,
         radius: 1.5,
@@ -56,7 +62,13 @@ pub fn particle_ball(width: u32, height: u32, count: usize) -> Result<Scene, Ren
 /// second, fall under gravity and fade over 2.5 s; simulated in steps of
 /// 1/60 s up to `time`.
 pub fn fountain(width: u32, height: u32, time: f32) -> Result<Scene, RenderError> {
-    let camera = Camera::look_at(Point3::new(0.0, 1.5, 6.0), Point3::new(0.0, 1.2, 0.0), degs(45.0), width, height)?;
+    let camera = Camera::look_at(
+        Point3::new(0.0, 1.5, 6.0),
+        Point3::new(0.0, 1.2, 0.0),
+        degs(45.0),
+        width,
+        height,
+    )?;
     let mut system = ParticleSystem::new(2_000, 400.0, Vec3::new(0.0, -9.81, 0.0));
     let mut rng = StdRng::seed_from_u64(42);
     let mut emit = || {

@@ -49,7 +49,7 @@ fn every_user_material_renders_on_the_cpu() {
 #[test]
 fn the_wave_moves_with_its_time_uniform() {
     let mut cpu = soft_raster::SoftBackend::new();
-    let at = |t| {
+    let mut at = |t| {
         let scene = materials::scene("wave_material", 96, 72, t)
             .unwrap()
             .unwrap();
@@ -105,14 +105,26 @@ fn toon_shading_has_few_distinct_diffuse_levels() {
         }),
     });
     let image = soft_raster::SoftBackend::new().render(&scene).unwrap();
-    let mut colours: Vec<[u8; 4]> = image.pixels().iter().map(|p| p.to_array()).collect();
-    colours.sort();
-    colours.dedup();
-    // Background + levels 0, 1/3, 2/3 (and 1 at the exact centre).
+    let clear = scene.clear_color.to_srgb8().to_array();
+    let mut counts = std::collections::HashMap::<[u8; 4], usize>::new();
+    for p in image
+        .pixels()
+        .iter()
+        .map(|p| p.to_array())
+        .filter(|p| *p != clear)
+    {
+        *counts.entry(p).or_default() += 1;
+    }
+    let covered: usize = counts.values().sum();
+    let mut by_count: Vec<usize> = counts.into_values().collect();
+    by_count.sort_unstable_by(|a, b| b.cmp(a));
+    // Levels 0, 1/3, 2/3 (and 1 at the centre) hold almost every pixel; only
+    // the narrow smooth steps between bands have other colours.
+    let in_bands: usize = by_count.iter().take(4).sum();
     assert!(
-        colours.len() <= 5,
-        "{} distinct colours: {colours:?}",
-        colours.len()
+        in_bands as f64 > 0.85 * covered as f64,
+        "{in_bands} of {covered} pixels in the 4 most common colours"
     );
-    assert!(colours.len() >= 3, "{colours:?}");
+    // Without banding a lit sphere would show a smooth ramp of many colours.
+    assert!(by_count.len() > 3);
 }

@@ -70,6 +70,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         pixels.extend_from_slice(&fountain.pixels()[row]);
     }
     Image::from_pixels(2 * w, h, pixels)?.save_png(&out)?;
-    println!("wrote {out} ({count} sprites | fountain at t = {time} s) with the {} backend", backend.name());
+    println!(
+        "wrote {out} ({count} sprites | fountain at t = {time} s) with the {} backend",
+        backend.name()
+    );
     Ok(())
 }
