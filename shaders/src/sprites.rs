@@ -214,8 +214,8 @@ impl ParticleSystem {
         }
         let a = self.acceleration;
         for p in &mut self.particles {
-            p.velocity = p.velocity + a * dt;
-            p.position = p.position + p.velocity * dt;
+            p.velocity += a * dt;
+            p.position += p.velocity * dt;
             p.age += dt;
         }
         self.particles

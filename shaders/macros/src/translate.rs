@@ -677,7 +677,7 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
             let op = binop_token(&b.op)
                 .filter(|_| !is_compound(&b.op))
                 .ok_or_else(|| {
-                    syn::Error::new_spanned(&b.op, "compound assignment is a statement")
+                    syn::Error::new_spanned(b.op, "compound assignment is a statement")
                 })?;
             let l = expr(cx, &b.left, pre, indent)?;
             let r = expr(cx, &b.right, pre, indent)?;
