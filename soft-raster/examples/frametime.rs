@@ -13,7 +13,7 @@ use soft_raster::SoftBackend;
 
 #[path = "../benches/common/mod.rs"]
 mod scenes;
-use scenes::{grid, quads, sphere};
+use scenes::{bunny, grid, quads, sphere};
 
 /// A named scene builder.
 type SceneFn = Box<dyn Fn() -> Scene>;
@@ -49,6 +49,8 @@ fn main() {
         ),
         ("quads640/b2f", Box::new(|| quads(16, true, 640, 480))),
         ("quads640/f2b", Box::new(|| quads(16, false, 640, 480))),
+        ("bunny640", Box::new(|| bunny(640, 480))),
+        ("bunny1080", Box::new(|| bunny(1920, 1080))),
         ("vertex/tiny", Box::new(|| grid(90.0))),
         ("vertex/culled", Box::new(|| grid(-90.0))),
     ];

@@ -87,8 +87,9 @@ pub fn grid(angle: f32) -> Scene {
     lit_scene(camera(3.0, w, h), mesh, Mat4::rotate_x(degs(angle)))
 }
 
-/// The Stanford bunny (Blinn–Phong) filling most of a `w`×`h` view, lit by
-/// a directional and a point light.
+/// The Stanford bunny (3 674 triangles, Blinn–Phong) scaled to about 2
+/// units, about 70% of the height of a `w`×`h` view, lit by a directional
+/// and a point light.
 pub fn bunny(w: u32, h: u32) -> Scene {
     let mesh = shaders::load_obj(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -96,7 +97,7 @@ pub fn bunny(w: u32, h: u32) -> Scene {
     ))
     .expect("bunny");
     let camera = Camera::look_at(
-        Point3::new(0.0, 1.0, 3.2),
+        Point3::new(0.0, 0.5, 3.2),
         Point3::new(0.0, 0.0, 0.0),
         degs(FOV_DEG),
         w,
@@ -116,7 +117,7 @@ pub fn bunny(w: u32, h: u32) -> Scene {
     });
     scene.add(Instance {
         mesh: Arc::new(mesh),
-        transform: Mat4::IDENTITY,
+        transform: Mat4::uniform_scale(0.2).then_translate(Vec3::new(0.0, -1.0, 0.0)),
         material: Material::new(Shading::BlinnPhong, linear_rgba(0.8, 0.7, 0.6, 1.0)),
     });
     scene
