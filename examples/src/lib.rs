@@ -6,6 +6,7 @@
 pub mod camera;
 pub mod materials;
 pub mod metrics;
+pub mod overlay;
 pub mod particles;
 pub mod scenes;
 

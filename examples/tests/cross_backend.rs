@@ -148,6 +148,12 @@ material_tests!(
 );
 
 #[test]
+fn text_overlay() {
+    let scene = examples::overlay::text_overlay(WIDTH, HEIGHT).expect("scene builds");
+    check_scene("text_overlay", &scene, 0.15);
+}
+
+#[test]
 fn particle_ball() {
     let scene = examples::particles::particle_ball(WIDTH, HEIGHT, 10_000).expect("scene builds");
     check_scene("particle_ball", &scene, 0.1);

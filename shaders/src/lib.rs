@@ -29,6 +29,7 @@ pub mod scene;
 pub mod shader_ops;
 pub mod shading;
 pub mod sprites;
+pub mod text;
 pub mod texture;
 pub mod uniforms;
 pub mod writing_shaders;

@@ -952,7 +952,9 @@ fn method(
         }
         "with_alpha" => {
             want(1)?;
-            format!("vec4<f32>({recv}, {})", a[0])
+            // `.rgb` of a vec3 is itself: one form for `Color<LinearRgb>` and
+            // `Color<LinearRgba>` receivers.
+            format!("vec4<f32>(({recv}).rgb, {})", a[0])
         }
         "r" | "g" | "b" | "a" | "x" | "y" | "z" | "w" => {
             want(0)?;

@@ -23,6 +23,7 @@ pub mod lighting;
 pub mod normals;
 pub mod sprite;
 pub mod surface;
+pub mod text;
 pub mod textured;
 pub mod unlit;
 

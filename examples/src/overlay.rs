@@ -1,0 +1,47 @@
+//! Text over a 3D scene, drawn by the backend like everything else: the
+//! lit bunny with a title and a caption in the bitmap font.
+
+use std::sync::Arc;
+
+use shaders::text::{Label, font_atlas, label_mesh};
+use shaders::{Instance, Material, RenderError, Scene};
+use typed_math::{Mat4, Point2, linear_rgba};
+
+/// `scene` with `labels` drawn on top of it.
+pub fn with_labels(mut scene: Scene, labels: &[Label]) -> Result<Scene, RenderError> {
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    let mesh = label_mesh(labels).map_err(|e| RenderError::Backend {
+        backend: "scene",
+        message: e.to_string(),
+    })?;
+    let atlas = font_atlas().map_err(RenderError::Image)?;
+    scene.add(Instance {
+        mesh: Arc::new(mesh),
+        transform: Mat4::IDENTITY,
+        material: Material::text(Arc::new(atlas), w, h),
+    });
+    Ok(scene)
+}
+
+/// The lit bunny with a two-line title (scale 2) and a caption (scale 1).
+pub fn text_overlay(width: u32, height: u32) -> Result<Scene, RenderError> {
+    let scene = crate::scenes::scene("lit_bunny", width, height).expect("a known scene")?;
+    let bottom = height.saturating_sub(12) as f32;
+    with_labels(
+        scene,
+        &[
+            Label::new(
+                "typed3d\nlit bunny",
+                Point2::new(6.0, 6.0),
+                2,
+                linear_rgba(1.0, 0.85, 0.3, 1.0),
+            ),
+            Label::new(
+                "text through the pipeline: 8x8 font, alpha blended",
+                Point2::new(6.0, bottom),
+                1,
+                linear_rgba(0.8, 0.9, 1.0, 0.9),
+            ),
+        ],
+    )
+}
