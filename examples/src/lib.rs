@@ -4,6 +4,7 @@
 #![warn(missing_docs)]
 
 pub mod camera;
+pub mod car;
 pub mod metrics;
 pub mod scenes;
 

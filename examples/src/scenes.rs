@@ -12,7 +12,7 @@ use typed_math::{
 };
 
 /// Every named test scene.
-pub const SCENES: [&str; 9] = [
+pub const SCENES: [&str; 10] = [
     "hello_triangle",
     "depth_overlap",
     "lit_bunny",
@@ -22,7 +22,12 @@ pub const SCENES: [&str; 9] = [
     "alpha_blending",
     "tiny_triangles",
     "nonuniform_scale",
+    "car",
 ];
+
+/// The time along its path (seconds) at which the `car` scene shows the
+/// articulated car: in a left turn, wheels steered and body leaning.
+pub const CAR_TIME: f32 = 3.0;
 
 /// The Stanford bunny shipped with the project.
 pub fn bunny() -> Result<Mesh, RenderError> {
@@ -90,6 +95,7 @@ pub fn scene(name: &str, width: u32, height: u32) -> Option<Result<Scene, Render
         "alpha_blending" => alpha_blending,
         "tiny_triangles" => tiny_triangles,
         "nonuniform_scale" => nonuniform_scale,
+        "car" => car,
         "showcase" => showcase,
         _ => return None,
     };
@@ -341,6 +347,15 @@ fn nonuniform_scale(w: u32, h: u32) -> Result<Scene, RenderError> {
         Material::new(Shading::BlinnPhong, linear_rgba(0.3, 0.5, 0.9, 1.0)),
     ));
     Ok(scene)
+}
+
+/// The articulated car of [`crate::car`] at [`CAR_TIME`] on its path, seen
+/// from above a corner: a scene graph's instances on the checkered floor.
+pub fn car(w: u32, h: u32) -> Result<Scene, RenderError> {
+    let mut demo = crate::car::CarDemo::new()?;
+    demo.follow_path(CAR_TIME)?;
+    let camera = demo.overview_camera(w, h)?;
+    demo.scene(camera)
 }
 
 /// The showcase: the bunny and a set of generated meshes with every
