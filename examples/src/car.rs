@@ -732,14 +732,24 @@ impl CarDemo {
         Ok(camera.with_depth_range(0.1, 120.0))
     }
 
+    /// The middle of the car's body, in the world.
+    pub fn centre(&mut self) -> Result<Point3<World>, RenderError> {
+        let body = self
+            .graph
+            .world(self.body)
+            .map_err(|e| render_err("car graph", e))?;
+        Ok(body * Point3::<Body>::ORIGIN)
+    }
+
     /// A camera above the car's front left corner, looking at its body:
     /// the steered wheels and the lean in full view.
     pub fn overview_camera(&mut self, width: u32, height: u32) -> Result<Camera, RenderError> {
-        let graph_err = |e| render_err("car graph", e);
-        let car = self.graph.world(self.car).map_err(graph_err)?;
-        let body = self.graph.world(self.body).map_err(graph_err)?;
+        let car = self
+            .graph
+            .world(self.car)
+            .map_err(|e| render_err("car graph", e))?;
         let eye = car * Point3::<Car>::new(-5.5, 3.4, -8.0);
-        let centre = body * Point3::<Body>::ORIGIN;
+        let centre = self.centre()?;
         Ok(Camera::look_at(eye, centre, degs(45.0), width, height)?.with_depth_range(0.1, 120.0))
     }
 

@@ -119,6 +119,7 @@ scene_tests!(
     alpha_blending: 0.21,
     tiny_triangles: 0.03,
     nonuniform_scale: 0.07,
+    car: 0.37,
     showcase: 0.3,
 );
 

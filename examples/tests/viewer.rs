@@ -6,7 +6,10 @@
 //! then closes the viewer's standard input (`--quit-on-stdin-eof`) and
 //! expects exit status 0. The screenshots must show the showcase — many
 //! colours, the red sphere, yellow torus, green cone and the floor's light
-//! and dark checks — and the two backends must agree.
+//! and dark checks — and the two backends must agree. The `car` scene is
+//! started the same way with the chase camera on (`--camera chase`): the
+//! screenshot must show the car's red body from behind over the floor
+//! under the sky.
 //!
 //! Needs `Xvfb` (package `xvfb`), `xwd` (package `x11-apps`) and a Vulkan
 //! driver (`mesa-vulkan-drivers`); `scripts/test.sh` installs them. With
@@ -214,9 +217,23 @@ fn xwd(display: u32) -> Screenshot {
     parse_xwd(&out.stdout).unwrap_or_else(|e| panic!("cannot read xwd's output: {e}"))
 }
 
+/// What is wrong with a screenshot, if anything.
+type Problem = fn(&str, &Screenshot) -> Result<(), String>;
+
 /// Runs the viewer with `backend` until it has presented its frames, takes
 /// a screenshot, lets it exit, and checks it exited 0.
 fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
+    screenshot_viewer_with(display, backend, &[], showcase_problem)
+}
+
+/// [`screenshot_viewer`] with more arguments, retaking the screenshot until
+/// `problem` finds none (or a deadline passes).
+fn screenshot_viewer_with(
+    display: u32,
+    backend: &str,
+    extra: &[&str],
+    problem: Problem,
+) -> Screenshot {
     let size = format!("{}x{}", SIZE.0, SIZE.1);
     let frames = FRAMES.to_string();
     let mut child = Command::new(env!("CARGO_BIN_EXE_viewer"))
@@ -228,6 +245,7 @@ fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
             "--screenshot-after",
             &frames,
         ])
+        .args(extra)
         .args(["--linger-ms", "120000", "--quit-on-stdin-eof"])
         .env("DISPLAY", format!(":{display}"))
         .env("NODEVICE_SELECT", "1")
@@ -265,7 +283,7 @@ fn screenshot_viewer(display: u32, backend: &str) -> Screenshot {
     // reports what is wrong with the last one).
     let mut shot = xwd(display);
     let until = Instant::now() + Duration::from_secs(10);
-    while showcase_problem(backend, &shot).is_err() && Instant::now() < until {
+    while problem(backend, &shot).is_err() && Instant::now() < until {
         std::thread::sleep(Duration::from_millis(100));
         shot = xwd(display);
     }
@@ -362,6 +380,57 @@ fn showcase_problem(backend: &str, shot: &Screenshot) -> Result<(), String> {
     Ok(())
 }
 
+/// What is wrong with `shot` as the chase camera's view of the car, if
+/// anything: the red body, the floor's checks and the sky must all show.
+fn chase_problem(backend: &str, shot: &Screenshot) -> Result<(), String> {
+    let count = |f: &dyn Fn(i32, i32, i32) -> bool| {
+        shot.rgb
+            .iter()
+            .filter(|p| f(i32::from(p[0]), i32::from(p[1]), i32::from(p[2])))
+            .count()
+    };
+    let features: [(&str, usize); 4] = [
+        (
+            "red car body",
+            count(&|r, g, b| r > 150 && g < 110 && b < 110),
+        ),
+        (
+            "light floor checks",
+            count(&|r, g, b| r > 170 && g > 170 && b > 160 && (r - b).abs() < 40),
+        ),
+        (
+            "dark floor checks",
+            count(&|r, g, b| (40..130).contains(&r) && (r - b).abs() < 24 && (r - g).abs() < 12),
+        ),
+        ("sky", count(&|r, g, b| b > 180 && b > r + 30 && g > r)),
+    ];
+    for (what, n) in features {
+        if n < 1000 {
+            return Err(format!(
+                "{backend}: the {what} is missing from the chase view ({n} pixels)"
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn viewer_drives_the_car_with_the_chase_camera() {
+    if !require("Xvfb", "-help", "xvfb") || !require("xwd", "-help", "x11-apps") {
+        return;
+    }
+    if skip_gpu_tests() {
+        eprintln!("SKIPPED viewer test: TYPED3D_SKIP_GPU_TESTS=1 (it needs a Vulkan adapter)");
+        return;
+    }
+    let (_xvfb, display) = start_xvfb();
+    let shot = screenshot_viewer_with(display, "gpu", &["car", "--camera", "chase"], chase_problem);
+    save_screenshot(&shot, "car-chase");
+    if let Err(problem) = chase_problem("gpu", &shot) {
+        panic!("{problem}");
+    }
+}
+
 #[test]
 fn viewer_presents_the_showcase_on_both_backends() {
     if !require("Xvfb", "-help", "xvfb") || !require("xwd", "-help", "x11-apps") {
@@ -406,6 +475,9 @@ fn viewer_reports_bad_arguments_without_a_window() {
     let out = run(&["--backend", "tpu"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--backend is gpu or cpu"));
+    let out = run(&["--camera", "chase"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs the `car` scene"));
     let out = run(&["no_such_scene"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown scene \"no_such_scene\""));

@@ -9,6 +9,8 @@
 //!
 //! - `--backend gpu|cpu` — the backend to start with (default `gpu`);
 //! - `--size WxH` — the initial window size (default 1024x640);
+//! - `--camera orbit|fly|chase` — the camera to start with (default
+//!   `orbit`; `chase` only in the `car` scene);
 //! - `--screenshot-after N` — render N frames, print `presented N frames`,
 //!   then exit 0 (a headless test mode: the window stays up as long as
 //!   `--linger-ms` says, so a screenshot can be taken);
@@ -26,6 +28,19 @@
 //! | wheel | zoom | move forward / back |
 //! | W A S D, Q E | — | move; Q down, E up; Shift: faster |
 //! | L | — | toggle mouse look without a button |
+//!
+//! In the `car` scene the articulated car drives along its path; `C` also
+//! reaches a third camera, the chase camera riding on the car's node, and
+//! while it is on the car is driven with the keyboard:
+//!
+//! | input | chase camera (`car` scene) |
+//! | --- | --- |
+//! | W / ↑, S / ↓ | throttle; brake, then reverse |
+//! | A / ←, D / → | steer left, right |
+//!
+//! The driven car stays where it was left when the camera switches back;
+//! `R` puts it back on its path. The orbit camera orbits the car wherever
+//! it goes.
 //!
 //! `C` switches camera, `B` switches backend (GPU renders straight into the
 //! window's surface texture; CPU frames are uploaded and blitted through the
@@ -45,6 +60,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use examples::camera::{FlyCamera, OrbitCamera};
+use examples::car::{CarDemo, DriveInput};
 use gpu_backend::{GpuBackend, GpuContext, GpuError, Presenter, wgpu};
 use shaders::{Backend, Projection, RenderError, Scene};
 use soft_raster::SoftBackend;
@@ -63,7 +79,7 @@ const WALK_SPEED: f32 = 2.0;
 /// How often the title (frame time) is refreshed.
 const TITLE_EVERY: Duration = Duration::from_millis(250);
 
-const USAGE: &str = "usage: viewer [SCENE] [--backend gpu|cpu] [--size WxH] \
+const USAGE: &str = "usage: viewer [SCENE] [--backend gpu|cpu] [--size WxH] [--camera orbit|fly|chase] \
                      [--screenshot-after N [--linger-ms MS] [--quit-on-stdin-eof]]";
 
 fn main() {
@@ -105,6 +121,7 @@ struct Options {
     scene: String,
     backend: Which,
     size: (u32, u32),
+    camera: CameraMode,
     screenshot_after: Option<u64>,
     linger: Duration,
     quit_on_stdin_eof: bool,
@@ -116,6 +133,7 @@ impl Options {
             scene: "showcase".into(),
             backend: Which::Gpu,
             size: (1024, 640),
+            camera: CameraMode::Orbit,
             screenshot_after: None,
             linger: Duration::ZERO,
             quit_on_stdin_eof: false,
@@ -138,6 +156,16 @@ impl Options {
                         .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
                         .filter(|&(w, h): &(u32, u32)| w > 0 && h > 0)
                         .ok_or_else(|| format!("--size looks like 800x600, got {v:?}"))?;
+                }
+                "--camera" => {
+                    o.camera = match value("--camera")?.as_str() {
+                        "orbit" => CameraMode::Orbit,
+                        "fly" => CameraMode::Fly,
+                        "chase" => CameraMode::Chase,
+                        other => {
+                            return Err(format!("--camera is orbit, fly or chase, got {other:?}"));
+                        }
+                    }
                 }
                 "--screenshot-after" => {
                     let v = value("--screenshot-after")?;
@@ -162,6 +190,12 @@ impl Options {
         }
         if let Some(s) = scene {
             o.scene = s;
+        }
+        if o.camera == CameraMode::Chase && o.scene != "car" {
+            return Err(format!(
+                "--camera chase rides on the car: it needs the `car` scene, not {:?}",
+                o.scene
+            ));
         }
         Ok(o)
     }
@@ -355,12 +389,70 @@ impl Input {
     fn axis(&self, minus: KeyCode, plus: KeyCode) -> f32 {
         f32::from(u8::from(self.held(plus))) - f32::from(u8::from(self.held(minus)))
     }
+    /// -1, 0 or +1 from two pairs of keys (letters and arrows).
+    fn axis2(&self, minus: [KeyCode; 2], plus: [KeyCode; 2]) -> f32 {
+        let any = |keys: [KeyCode; 2]| f32::from(u8::from(keys.iter().any(|&k| self.held(k))));
+        any(plus) - any(minus)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum CameraMode {
     Orbit,
     Fly,
+    /// On the car's camera node, driving it (the `car` scene only).
+    Chase,
+}
+
+/// The `car` scene's live part: the car's graph, animated or driven.
+struct CarRun {
+    demo: CarDemo,
+    /// Where the path animation's clock started.
+    started: Instant,
+    /// Taken over by the keyboard (until `R`).
+    driven: bool,
+}
+
+impl CarRun {
+    /// Moves the car for this frame: along the path, or by the keys while
+    /// the chase camera is on; then rebuilds the scene's instances.
+    fn advance(
+        &mut self,
+        scene: &mut Scene,
+        mode: CameraMode,
+        input: &Input,
+        dt: Duration,
+    ) -> Result<(), String> {
+        if mode == CameraMode::Chase {
+            let drive = DriveInput {
+                throttle: input.axis2(
+                    [KeyCode::KeyS, KeyCode::ArrowDown],
+                    [KeyCode::KeyW, KeyCode::ArrowUp],
+                ),
+                steer: input.axis2(
+                    [KeyCode::KeyD, KeyCode::ArrowRight],
+                    [KeyCode::KeyA, KeyCode::ArrowLeft],
+                ),
+            };
+            self.demo
+                .drive(drive, dt.as_secs_f32())
+                .map_err(|e| e.to_string())?;
+        } else if !self.driven {
+            self.demo
+                .follow_path(self.started.elapsed().as_secs_f32())
+                .map_err(|e| e.to_string())?;
+        }
+        let rebuilt = self.demo.scene(scene.camera).map_err(|e| e.to_string())?;
+        scene.instances = rebuilt.instances;
+        if mode == CameraMode::Chase {
+            // The node's view; the scene keeps its own projection.
+            let (w, h) = (scene.camera.width, scene.camera.height);
+            let chase = self.demo.chase_camera(w, h).map_err(|e| e.to_string())?;
+            scene.camera.view = chase.view;
+            scene.camera.position = chase.position;
+        }
+        Ok(())
+    }
 }
 
 /// The running viewer: window, presentation, both backends, the scene and
@@ -372,6 +464,8 @@ struct Viewer {
     soft: SoftBackend,
     scene: Scene,
     scene_name: String,
+    /// The car, in the `car` scene.
+    car: Option<CarRun>,
     backend: Which,
     mode: CameraMode,
     orbit: OrbitCamera,
@@ -442,6 +536,20 @@ impl Viewer {
             gpu.context().adapter_name(),
             presenter.describe()
         );
+        let car = if options.scene == "car" {
+            let mut demo = CarDemo::new().map_err(|e| format!("cannot build the car: {e}"))?;
+            let driven = options.camera == CameraMode::Chase;
+            if driven {
+                demo.take_wheel();
+            }
+            Some(CarRun {
+                demo,
+                started: Instant::now(),
+                driven,
+            })
+        } else {
+            None
+        };
         Ok(Self {
             window,
             presenter,
@@ -449,8 +557,9 @@ impl Viewer {
             soft: SoftBackend::new(),
             scene,
             scene_name: options.scene.clone(),
+            car,
             backend: options.backend,
-            mode: CameraMode::Orbit,
+            mode: options.camera,
             orbit: home,
             fly: FlyCamera::from(home),
             home,
@@ -492,12 +601,19 @@ impl Viewer {
         match code {
             KeyCode::KeyB => self.backend = self.backend.other(),
             KeyCode::KeyC => {
-                self.mode = match self.mode {
-                    CameraMode::Orbit => {
+                self.mode = match (self.mode, self.car.as_mut()) {
+                    (CameraMode::Orbit, _) => {
                         self.fly = FlyCamera::from(self.orbit);
                         CameraMode::Fly
                     }
-                    CameraMode::Fly => {
+                    (CameraMode::Fly, Some(car)) => {
+                        if !car.driven {
+                            car.demo.take_wheel();
+                            car.driven = true;
+                        }
+                        CameraMode::Chase
+                    }
+                    (CameraMode::Fly, None) | (CameraMode::Chase, _) => {
                         self.orbit = OrbitCamera::from_fly(self.fly, self.orbit.offset.r());
                         CameraMode::Orbit
                     }
@@ -507,6 +623,13 @@ impl Viewer {
             KeyCode::KeyR => {
                 self.orbit = self.home;
                 self.fly = FlyCamera::from(self.home);
+                if let Some(car) = &mut self.car {
+                    car.driven = false;
+                    car.started = Instant::now();
+                    if self.mode == CameraMode::Chase {
+                        self.mode = CameraMode::Orbit;
+                    }
+                }
             }
             _ => {}
         }
@@ -545,6 +668,7 @@ impl Viewer {
         match self.mode {
             CameraMode::Orbit => self.orbit.zoom(0.9f32.powf(lines)),
             CameraMode::Fly => self.fly.walk(0.5 * lines, 0.0, 0.0),
+            CameraMode::Chase => {}
         }
     }
 
@@ -568,15 +692,22 @@ impl Viewer {
         let dt = self.last_frame.map_or(Duration::ZERO, |t| now - t);
         self.walk(dt);
 
+        (self.scene.camera.width, self.scene.camera.height) = self.presenter.size();
+        if let Some(car) = &mut self.car {
+            car.advance(&mut self.scene, self.mode, &self.input, dt)?;
+            // The orbit camera keeps the moving car in the middle.
+            self.orbit.target = car.demo.centre().map_err(|e| e.to_string())?;
+        }
         let (view, eye) = match self.mode {
             CameraMode::Orbit => (self.orbit.view(), self.orbit.eye()),
             CameraMode::Fly => (self.fly.view(), self.fly.eye()),
+            // Set from the car's camera node by `CarRun::advance`.
+            CameraMode::Chase => (None, self.scene.camera.position),
         };
         if let Some(view) = view {
             self.scene.camera.view = view;
             self.scene.camera.position = eye;
         }
-        (self.scene.camera.width, self.scene.camera.height) = self.presenter.size();
 
         let ctx = self.gpu.context();
         let Some(frame) = self.presenter.acquire(ctx).map_err(|e| e.to_string())? else {
@@ -635,6 +766,7 @@ impl Viewer {
                     "first-person"
                 }
             }
+            CameraMode::Chase => "chase (drive: W/S, A/D or arrows)",
         };
         format!(
             "typed3d viewer — {} — {backend} — {camera} camera — {:.1} ms/frame — B backend, C camera",
