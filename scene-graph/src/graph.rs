@@ -15,19 +15,15 @@ pub const MAX_NODES: usize = 1 << 22;
 /// Numbers graphs so that one graph's handles are refused by another.
 static NEXT_GRAPH: AtomicU32 = AtomicU32::new(0);
 
+/// A live node's structure; its transforms live in the graph's dense
+/// arrays (`local`, `world`, `dirty`), indexed by slot, which is what the
+/// update walks touch.
 struct Node {
     frame: TypeId,
     frame_name: &'static str,
     /// `None` for the root only.
     parent: Option<u32>,
     children: Vec<u32>,
-    local: glam::Mat4,
-    /// Valid when `dirty` is false.
-    world: glam::Mat4,
-    /// Invariant: a dirty node's descendants are all dirty (equivalently,
-    /// a clean node's ancestors are all clean), so a clean world transform
-    /// is always the product of clean ancestors' transforms.
-    dirty: bool,
 }
 
 struct Slot {
@@ -70,6 +66,14 @@ pub struct SceneGraph {
     slots: Vec<Slot>,
     free: Vec<u32>,
     len: usize,
+    /// Each slot's local transform (child → parent).
+    local: Vec<glam::Mat4>,
+    /// Each slot's world transform, valid where `dirty` is false.
+    world: Vec<glam::Mat4>,
+    /// Invariant: a dirty node's descendants are all dirty (equivalently,
+    /// a clean node's ancestors are all clean), so a clean world transform
+    /// is always the product of clean ancestors' transforms.
+    dirty: Vec<bool>,
     /// Nodes whose subtree was marked dirty since the last `update`
     /// (possibly stale or repeated; checked when used).
     dirty_roots: Vec<NodeId>,
@@ -91,9 +95,6 @@ impl SceneGraph {
             frame_name: World::NAME,
             parent: None,
             children: Vec::new(),
-            local: glam::Mat4::IDENTITY,
-            world: glam::Mat4::IDENTITY,
-            dirty: false,
         };
         Self {
             id: NEXT_GRAPH.fetch_add(1, Ordering::Relaxed),
@@ -103,6 +104,9 @@ impl SceneGraph {
             }],
             free: Vec::new(),
             len: 1,
+            local: vec![glam::Mat4::IDENTITY],
+            world: vec![glam::Mat4::IDENTITY],
+            dirty: vec![false],
             dirty_roots: Vec::new(),
             recomputed: 0,
             scratch: Vec::new(),
@@ -237,13 +241,12 @@ impl SceneGraph {
             frame_name: C::NAME,
             parent: Some(parent_index),
             children: Vec::new(),
-            local,
-            world: glam::Mat4::IDENTITY,
-            dirty: true,
         };
         let index = match self.free.pop() {
             Some(i) => {
                 self.slots[i as usize].node = Some(node);
+                self.local[i as usize] = local;
+                self.dirty[i as usize] = true;
                 i
             }
             None => {
@@ -254,6 +257,9 @@ impl SceneGraph {
                     generation: 0,
                     node: Some(node),
                 });
+                self.local.push(local);
+                self.world.push(glam::Mat4::IDENTITY);
+                self.dirty.push(true);
                 i
             }
         };
@@ -282,7 +288,7 @@ impl SceneGraph {
                 what: "local transform",
             });
         }
-        self.at_mut(index).local = local;
+        self.local[index as usize] = local;
         self.mark_dirty(index);
         Ok(())
     }
@@ -296,7 +302,7 @@ impl SceneGraph {
         let index = self.check(node)?;
         let parent = self.at(index).parent.ok_or(GraphError::RootIsFixed)?;
         self.check_parent_frame::<P>(node.id, parent)?;
-        Ok(Mat4::from_glam(self.at(index).local))
+        Ok(Mat4::from_glam(self.local[index as usize]))
     }
 
     fn check_parent_frame<P: Frame>(&self, node: NodeId, parent: u32) -> Result<(), GraphError> {
@@ -353,25 +359,29 @@ impl SceneGraph {
         let roots = core::mem::take(&mut self.dirty_roots);
         let mut stack = core::mem::take(&mut self.scratch);
         for id in roots {
+            // A clean entry may still have dirty descendants (a read cleaned
+            // only its own path), so only removed nodes are skipped.
             if self.node(id).is_none() {
                 continue;
             }
-            // Clean the path down to this node, then everything dirty below.
+            // Clean the path down to this node, then everything dirty below,
+            // each child from its (now clean) parent.
             self.world_at(id.index);
             stack.clear();
             stack.push(id.index);
             while let Some(i) = stack.pop() {
-                let node = self.at(i);
-                if node.dirty {
-                    let parent_world = self
-                        .at(node.parent.expect("only the root has no parent"))
-                        .world;
-                    let node = self.at_mut(i);
-                    node.world = parent_world * node.local;
-                    node.dirty = false;
-                    self.recomputed += 1;
+                let parent_world = self.world[i as usize];
+                // Disjoint fields: the structure is read, the arrays written.
+                let node = self.slots[i as usize].node.as_ref();
+                for &c in &node.expect("internal index of a live node").children {
+                    let k = c as usize;
+                    if self.dirty[k] {
+                        self.world[k] = parent_world * self.local[k];
+                        self.dirty[k] = false;
+                        self.recomputed += 1;
+                    }
+                    stack.push(c);
                 }
-                stack.extend_from_slice(&self.at(i).children);
             }
         }
         stack.clear();
@@ -381,24 +391,24 @@ impl SceneGraph {
 
     /// The world matrix of a live node, cleaning its path.
     fn world_at(&mut self, index: u32) -> glam::Mat4 {
-        if !self.at(index).dirty {
-            return self.at(index).world;
+        if !self.dirty[index as usize] {
+            return self.world[index as usize];
         }
         // The dirty part of the path: up to the first clean ancestor (the
         // root is always clean).
         let mut path = core::mem::take(&mut self.scratch);
         path.clear();
         let mut i = index;
-        while self.at(i).dirty {
+        while self.dirty[i as usize] {
             path.push(i);
             i = self.at(i).parent.expect("the root is never dirty");
         }
-        let mut world = self.at(i).world;
+        let mut world = self.world[i as usize];
         for &j in path.iter().rev() {
-            let node = self.at_mut(j);
-            world *= node.local;
-            node.world = world;
-            node.dirty = false;
+            let j = j as usize;
+            world *= self.local[j];
+            self.world[j] = world;
+            self.dirty[j] = false;
         }
         self.recomputed += path.len() as u64;
         path.clear();
@@ -418,17 +428,17 @@ impl SceneGraph {
     fn mark_dirty(&mut self, index: u32) {
         let id = self.id_of(index);
         self.push_dirty_root(id);
-        if self.at(index).dirty {
+        if self.dirty[index as usize] {
             return; // the invariant says the subtree is dirty already
         }
         let mut stack = core::mem::take(&mut self.scratch);
         stack.clear();
         stack.push(index);
         while let Some(i) = stack.pop() {
-            self.at_mut(i).dirty = true;
-            for k in 0..self.at(i).children.len() {
-                let c = self.at(i).children[k];
-                if !self.at(c).dirty {
+            self.dirty[i as usize] = true;
+            let node = self.slots[i as usize].node.as_ref();
+            for &c in &node.expect("internal index of a live node").children {
+                if !self.dirty[c as usize] {
                     stack.push(c);
                 }
             }
@@ -491,12 +501,11 @@ impl SceneGraph {
         }
         self.at_mut(old_parent).children.retain(|&c| c != index);
         self.at_mut(parent_index).children.push(index);
-        let moved = self.at_mut(index);
-        moved.parent = Some(parent_index);
-        moved.local = local;
+        self.at_mut(index).parent = Some(parent_index);
+        self.local[index as usize] = local;
         // Mark the subtree even if `node` was dirty already: the old
         // ancestor's pending update no longer reaches it.
-        self.at_mut(index).dirty = false;
+        self.dirty[index as usize] = false;
         self.mark_dirty(index);
         Ok(())
     }

@@ -399,3 +399,24 @@ fn errors_say_what_went_wrong() {
         Err(GraphError::Singular { .. })
     ));
 }
+
+#[test]
+fn update_cleans_what_a_read_left_dirty() {
+    // A read cleans only its own path; `update` must still reach the
+    // siblings left dirty below the same edited node.
+    let mut graph = SceneGraph::new();
+    let top = graph
+        .add_child(graph.root(), Mat4::<N, World>::IDENTITY)
+        .unwrap();
+    let a = graph.add_child(top, Mat4::<N, N>::IDENTITY).unwrap();
+    let b = graph.add_child(top, Mat4::<N, N>::IDENTITY).unwrap();
+    graph.update();
+    graph
+        .set_local(top, Mat4::<N, World>::uniform_scale(2.0))
+        .unwrap();
+    graph.world(a).unwrap(); // cleans top and a
+    assert_eq!(graph.update(), 1); // b
+    let before = graph.recomputed();
+    graph.world(b).unwrap();
+    assert_eq!(graph.recomputed(), before, "b was left dirty by update");
+}
