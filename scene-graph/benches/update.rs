@@ -12,7 +12,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use scene_graph::{NodeHandle, SceneGraph};
 use typed_math::{Dir3, Mat4, Rigid, Rotation, Vec3, World, degs, frame};
 
-frame!(pub struct N;);
+frame!(
+    pub struct N;
+);
 
 const NODES: usize = 10_000;
 
