@@ -193,7 +193,7 @@ impl SceneGraph {
     pub fn parent(&self, id: NodeId) -> Result<Option<NodeId>, GraphError> {
         let node = self.node(id).ok_or(GraphError::StaleHandle {
             node: id,
-            frame: "?",
+            frame: "(untyped id)",
         })?;
         Ok(node.parent.map(|p| self.id_of(p)))
     }
@@ -202,7 +202,7 @@ impl SceneGraph {
     pub fn children(&self, id: NodeId) -> Result<Vec<NodeId>, GraphError> {
         let node = self.node(id).ok_or(GraphError::StaleHandle {
             node: id,
-            frame: "?",
+            frame: "(untyped id)",
         })?;
         Ok(node.children.iter().map(|&c| self.id_of(c)).collect())
     }
@@ -213,7 +213,7 @@ impl SceneGraph {
             .map(|n| n.frame_name)
             .ok_or(GraphError::StaleHandle {
                 node: id,
-                frame: "?",
+                frame: "(untyped id)",
             })
     }
 
