@@ -740,3 +740,95 @@ fn obj_ignores_comments_materials_and_unknown_lines() {
     let m = parse_obj(&text).unwrap();
     assert_eq!(m.triangles().len(), 1);
 }
+
+/// Indices near the `i64` limits: tobj 4.0.5's index arithmetic overflowed
+/// on these (a panic in debug builds; in release builds
+/// `1//6148914691236517207` wrapped to another vertex's normal and loaded).
+#[test]
+fn obj_extreme_indices_are_errors_not_panics_or_wraps() {
+    let with_attrs = format!("{TRI}vt 0 0\nvn 0 0 1\n");
+    let max = i64::MAX;
+    let min = i64::MIN;
+    let cases = [
+        format!("f 1//{min} 2//1 3//1"),
+        format!("f 1//{max} 2//1 3//1"),
+        "f 1//6148914691236517207 2//1 3//1".to_string(),
+        format!("f 1/{min} 2/1 3/1"),
+        format!("f 1/{max} 2/1 3/1"),
+        "f 1/9223372036854775807/1 2/1/1 3/1/1".to_string(),
+        format!("f {min} 2 3"),
+        format!("f {max} 2 3"),
+        format!("f 1 2 -{max}"),
+    ];
+    for face in &cases {
+        let e = obj_err(&format!("{with_attrs}{face}\n"));
+        assert_eq!(e.line, Some(6), "{face}: {e}");
+        assert!(e.message.starts_with("face refers to"), "{face}: {e}");
+    }
+    // Beyond i64: not an integer index at all.
+    let e = obj_err(&format!("{TRI}f 1 2 9223372036854775808\n"));
+    assert_eq!(e.line, Some(4));
+    assert!(e.message.contains("cannot read face vertex"), "{e}");
+    // Attribute indices into a file that has none are out of range too.
+    let e = obj_err(&format!("{TRI}f 1//7 2//7 3//7\n"));
+    assert_eq!(
+        e.message,
+        "face refers to normal 7 but only 0 normals are defined"
+    );
+    let e = obj_err(&format!("{TRI}f 1/-1 2/-1 3/-1\n"));
+    assert!(
+        e.message.contains("texture coordinate -1 (relative)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn obj_face_without_vertices_is_an_error() {
+    let e = obj_err(&format!("{TRI}f\n"));
+    assert_eq!(e.line, Some(4));
+    assert_eq!(e.message, "`f` line without vertices");
+}
+
+#[test]
+fn obj_forward_reference_is_resolved_within_its_group() {
+    // tobj resolves a group's faces when the group ends: a vertex defined
+    // later in the same group is fine...
+    let m = parse_obj("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n").unwrap();
+    assert_eq!(m.triangles(), &[[0, 1, 2]]);
+    // ...one defined after the group has ended is not.
+    let e = obj_err("v 0 0 0\nv 1 0 0\nf 1 2 3\ng next\nv 0 1 0\nf 1 2 3\n");
+    assert_eq!(e.line, Some(3));
+    assert_eq!(
+        e.message,
+        "face refers to vertex 3, but its object or group ends at line 4 (`o`/`g`) with only 2 vertices defined"
+    );
+}
+
+#[test]
+fn obj_byte_order_mark_is_skipped() {
+    let text = format!("\u{feff}v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n");
+    let m = parse_obj(&text).unwrap();
+    let first = m.positions()[m.triangles()[0][0] as usize];
+    assert_eq!(first.to_glam().to_array(), [5.0, 0.0, 0.0]);
+    // Line numbers are those of the file.
+    let e = obj_err(&format!("\u{feff}{TRI}f 1 2 9\n"));
+    assert_eq!(e.line, Some(4));
+}
+
+#[test]
+fn obj_bytes_that_are_not_utf8_are_reported_with_their_line() {
+    let dir = std::env::temp_dir().join(format!("typed3d-obj-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("latin1.obj");
+    let mut bytes = TRI.as_bytes().to_vec();
+    bytes.extend_from_slice(b"# caf\xe9\nf 1 2 3\n");
+    std::fs::write(&path, &bytes).unwrap();
+    let e = load_obj(&path).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(e.line, Some(4), "{e}");
+    assert!(
+        e.message.contains("byte 0xe9 (column 6) is not UTF-8"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("latin1.obj:4: "), "{e}");
+}

@@ -1,8 +1,14 @@
 //! Wavefront OBJ loading through `tobj`, with errors located by line.
 //!
-//! `tobj` reports what went wrong but not where, so on failure the text is
-//! scanned again, with `tobj`'s own rules, for the first line that causes
-//! that kind of error.
+//! Before `tobj` sees the text, `check_faces` reads every face itself
+//! and rejects indices that are zero, out of range or beyond `i64`, so
+//! that `tobj`'s unchecked index arithmetic (which overflows for indices
+//! near the `i64` limits: a panic in debug builds, a wrong vertex in
+//! release builds) only ever sees valid indices. A UTF-8 byte-order mark is
+//! skipped; bytes that are not UTF-8 are reported with their line. `tobj`
+//! reports its remaining errors (unreadable numbers) without a place, so
+//! the text is then scanned again, with `tobj`'s own rules, for the first
+//! line that causes that kind of error.
 
 use std::path::Path;
 
@@ -29,12 +35,25 @@ use crate::mesh::{Mesh, smooth_normals};
 /// ```
 pub fn load_obj(path: impl AsRef<Path>) -> Result<Mesh, ObjError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| ObjError {
+    let bytes = std::fs::read(path).map_err(|e| ObjError {
         path: path.to_path_buf(),
         line: None,
         message: format!("cannot read the file: {e}"),
     })?;
-    parse(&text, path)
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let valid = &bytes[..e.valid_up_to()];
+        let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+        let column = valid.len() - valid.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1) + 1;
+        ObjError {
+            path: path.to_path_buf(),
+            line: Some(line),
+            message: format!(
+                "byte 0x{:02x} (column {column}) is not UTF-8: OBJ files are read as UTF-8 text",
+                bytes[e.valid_up_to()]
+            ),
+        }
+    })?;
+    parse(text, path)
 }
 
 /// Parses Wavefront OBJ text as one mesh; errors name the path `<memory>`.
@@ -46,7 +65,11 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Mesh, ObjError> {
 /// - All objects and groups are merged into one mesh. A vertex is shared
 ///   by the faces that use the same `v/vt/vn` triple.
 /// - Indices are 1-based; negative indices count back from the last
-///   element defined before the face (`-1` is the latest).
+///   element defined before the face (`-1` is the latest). A positive
+///   index may refer to an element defined later, but before the face's
+///   object or group ends (the next `o` or `g` line, or the end of the
+///   text).
+/// - A leading UTF-8 byte-order mark is skipped.
 /// - Normals (`vn`) are used where the faces give them, normalized; other
 ///   vertices get smooth normals computed from the faces.
 /// - Texture coordinates (`vt`) are used where the faces give them, else
@@ -55,9 +78,11 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Mesh, ObjError> {
 /// - A `v` line's optional weight `w` divides the coordinates.
 ///
 /// Text with no triangle, or with a NaN or infinite coordinate used by a
-/// face, is rejected (elements no face uses are not read); so are faces whose attribute indices are out of range, or
-/// that give texture coordinates or normals for some vertices but not
-/// others.
+/// face, is rejected (elements no face uses are not read); so are faces
+/// whose indices are zero or out of range (also texture-coordinate and
+/// normal indices in a file with none), or that give texture coordinates
+/// or normals for some vertices but not others. No input panics or wraps
+/// around, in any build profile.
 ///
 /// ```
 /// let quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nf 1/1 2/1 3/2 4/2\n";
@@ -79,6 +104,10 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
         line,
         message,
     };
+    // tobj would read the mark as part of the first keyword (`\u{feff}v`)
+    // and drop that line. The mark is not a line: numbers stay the same.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    check_faces(text).map_err(|(line, message)| err(Some(line), message))?;
     // `..Default::default()` covers the fields tobj's optional features add.
     #[allow(clippy::needless_update)]
     let options = tobj::LoadOptions {
@@ -110,6 +139,10 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
         if !m.normals.is_empty() && m.normals.len() != 3 * n {
             let (line, message) = locate_partial(text, 2, "normal");
             return Err(err(line, message));
+        }
+        // tobj's indices are below `n`, so `base + index` fits in a u32.
+        if u32::try_from(positions.len() + n).is_err() {
+            return Err(err(None, "the mesh has more than 2³² − 1 vertices".into()));
         }
         let base = positions.len() as u32;
         positions.extend(
@@ -209,15 +242,140 @@ fn check_numbers(words: &[&str], keyword: &str, what: &str, need: usize) -> Opti
 
 /// How one `v/vt/vn` word of a face splits, as tobj reads it: `None` if
 /// unparsable, else the three optional signed indices.
-fn face_word(word: &str) -> Option<[Option<isize>; 3]> {
+fn face_word(word: &str) -> Option<[Option<i64>; 3]> {
     let mut indices = [None; 3];
     for (slot, part) in word.split('/').enumerate() {
         if part.is_empty() {
             continue;
         }
-        *indices.get_mut(slot)? = Some(part.parse::<isize>().ok()?);
+        *indices.get_mut(slot)? = Some(part.parse::<i64>().ok()?);
     }
     Some(indices)
+}
+
+/// The element kinds a face word indexes, by slot.
+const SLOTS: [(&str, &str, &str); 3] = [
+    ("v", "vertex", "vertices"),
+    ("vt", "texture coordinate", "texture coordinates"),
+    ("vn", "normal", "normals"),
+];
+
+/// Checks every face before tobj reads it: each word parses, and each index
+/// of a face tobj uses (three or more vertices) is non-zero and in range.
+/// Relative (negative) indices count the elements defined before the face;
+/// absolute ones the elements defined before the face's object or group
+/// ends, which is when tobj resolves them. Returns the line and message of
+/// the first problem found.
+fn check_faces(text: &str) -> Result<(), (usize, String)> {
+    let mut total = [0u64; 3];
+    for line in text.lines() {
+        if let Some(slot) = slot_of(line.split_whitespace().next()) {
+            total[slot] += 1;
+        }
+    }
+    let mut so_far = [0u64; 3];
+    // Per slot, the largest absolute index above `so_far` in the current
+    // group and its line: checked when the group ends.
+    let mut ahead: [Option<(u64, usize)>; 3] = [None; 3];
+    let mut group_has_faces = false;
+    // Indices above `total` were refused at their face already.
+    let check_ahead = |ahead: &mut [Option<(u64, usize)>; 3], so_far: &[u64; 3], end: usize| {
+        for (slot, entry) in ahead.iter_mut().enumerate() {
+            if let Some((index, line)) = entry.take()
+                && index > so_far[slot]
+            {
+                let (_, name, plural) = SLOTS[slot];
+                return Err((
+                    line,
+                    format!(
+                        "face refers to {name} {index}, but its object or group ends at line {end} (`o`/`g`) with only {} {plural} defined",
+                        so_far[slot]
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    };
+    let mut last = 0;
+    for (i, line) in text.lines().enumerate() {
+        let n = i + 1;
+        last = n;
+        let mut words = line.split_whitespace();
+        let keyword = words.next();
+        if let Some(slot) = slot_of(keyword) {
+            so_far[slot] += 1;
+            continue;
+        }
+        match keyword {
+            Some("o") | Some("g") if group_has_faces => {
+                check_ahead(&mut ahead, &so_far, n)?;
+                group_has_faces = false;
+            }
+            Some(kind @ ("f" | "l")) => {
+                group_has_faces = true;
+                let mut count = 0;
+                for word in words.clone() {
+                    count += 1;
+                    if face_word(word).is_none() {
+                        return Err((
+                            n,
+                            format!(
+                                "cannot read face vertex `{word}`: expected `v`, `v/vt`, `v//vn` or `v/vt/vn` with integer indices"
+                            ),
+                        ));
+                    }
+                }
+                if count == 0 {
+                    return Err((n, format!("`{kind}` line without vertices")));
+                }
+                if kind == "l" || count < 3 {
+                    continue; // points and lines are ignored
+                }
+                for word in words {
+                    let indices = face_word(word).unwrap_or_default();
+                    for (slot, index) in indices.into_iter().enumerate() {
+                        let Some(index) = index else { continue };
+                        let (_, name, plural) = SLOTS[slot];
+                        let have = so_far[slot];
+                        if index == 0 {
+                            return Err((
+                                n,
+                                format!("face refers to {name} 0, but OBJ indices start at 1"),
+                            ));
+                        } else if index < 0 && index.unsigned_abs() > have {
+                            return Err((
+                                n,
+                                format!(
+                                    "face refers to {name} {index} (relative) but only {have} {plural} are defined before this line"
+                                ),
+                            ));
+                        } else if index > 0 && index as u64 > have {
+                            let index = index as u64;
+                            if index > total[slot] {
+                                return Err((
+                                    n,
+                                    format!(
+                                        "face refers to {name} {index} but only {} {plural} are defined",
+                                        total[slot]
+                                    ),
+                                ));
+                            }
+                            if ahead[slot].is_none_or(|(max, _)| index > max) {
+                                ahead[slot] = Some((index, n));
+                            }
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    check_ahead(&mut ahead, &so_far, last)
+}
+
+/// Which face slot a line's keyword defines an element for.
+fn slot_of(keyword: Option<&str>) -> Option<usize> {
+    SLOTS.iter().position(|(k, _, _)| Some(*k) == keyword)
 }
 
 /// Finds the line behind a tobj error kind.
@@ -257,21 +415,6 @@ fn locate(text: &str, kind: tobj::LoadError) -> (Option<usize>, String) {
                 .flatten()
                 .map(|m| (n, m))
         }),
-        E::FaceParseError => lines(text).find_map(|(n, _, words)| {
-            if !matches!(words.first(), Some(&"f") | Some(&"l")) {
-                return None;
-            }
-            let bad = words[1..].iter().find(|w| face_word(w).is_none())?;
-            Some((
-                n,
-                format!(
-                    "cannot read face vertex `{bad}`: expected `v`, `v/vt`, `v//vn` or `v/vt/vn` with integer indices"
-                ),
-            ))
-        }),
-        E::FaceVertexOutOfBounds => locate_index(text, 0),
-        E::FaceTexCoordOutOfBounds => locate_index(text, 1),
-        E::FaceNormalOutOfBounds => locate_index(text, 2),
         E::FaceColorOutOfBounds => {
             let has_color = |words: &[&str]| {
                 words.len() == 7 && words[4..].iter().all(|w| number(w).is_some())
@@ -293,54 +436,6 @@ fn locate(text: &str, kind: tobj::LoadError) -> (Option<usize>, String) {
         Some((line, message)) => (Some(line), message),
         None => (None, format!("invalid OBJ: {kind}")),
     }
-}
-
-/// Finds the first face whose index in `slot` (0 vertex, 1 texture
-/// coordinate, 2 normal) is out of range.
-fn locate_index(text: &str, slot: usize) -> Option<(usize, String)> {
-    let (keyword, name, plural) = [
-        ("v", "vertex", "vertices"),
-        ("vt", "texture coordinate", "texture coordinates"),
-        ("vn", "normal", "normals"),
-    ][slot];
-    let total = lines(text)
-        .filter(|(_, _, w)| w.first() == Some(&keyword))
-        .count();
-    let mut so_far = 0;
-    // tobj checks absolute indices against all elements defined in the file
-    // and resolves relative ones against those defined before the face.
-    for (n, _, words) in lines(text) {
-        match words.first() {
-            Some(&w) if w == keyword => so_far += 1,
-            Some(&"f") => {
-                for word in &words[1..] {
-                    let Some(index) = face_word(word).and_then(|i| i[slot]) else {
-                        continue;
-                    };
-                    let message = if index == 0 {
-                        format!("face refers to {name} 0, but OBJ indices start at 1")
-                    } else if index > 0 && index as usize > total {
-                        format!(
-                            "face refers to {name} {index} but only {total} {plural} are defined"
-                        )
-                    } else if index < 0 && index.unsigned_abs() > so_far {
-                        format!(
-                            "face refers to {name} {index} (relative) but only {so_far} {plural} are defined before this line"
-                        )
-                    } else {
-                        continue;
-                    };
-                    // Texture coordinates and normals are only looked up
-                    // when the file has some.
-                    if slot == 0 || total > 0 {
-                        return Some((n, message));
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    None
 }
 
 /// Finds the first face vertex without an index in `slot` when others have
