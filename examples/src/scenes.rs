@@ -202,7 +202,7 @@ fn textured_quad(w: u32, h: u32) -> Result<Scene, RenderError> {
         image,
         FilterMode::Bilinear,
         AddressMode::Repeat,
-    ));
+    )?);
     let plane = generate::plane(4.0, 4.0, 1, 1).map_err(mesh_err)?;
     // Texture coordinates 0..3: the checker repeats three times.
     let uvs = plane
@@ -364,7 +364,7 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
         checker,
         FilterMode::Bilinear,
         AddressMode::Repeat,
-    ));
+    )?);
     let sphere = Arc::new(generate::uv_sphere(0.6, 64, 32).map_err(mesh_err)?);
     let torus = Arc::new(generate::torus(0.5, 0.18, 64, 24).map_err(mesh_err)?);
     let ico = Arc::new(generate::icosphere(0.5, 1).map_err(mesh_err)?);

@@ -95,15 +95,49 @@ impl fmt::Display for ObjError {
 }
 impl std::error::Error for ObjError {}
 
+/// What is wrong with an image, texture or target size (see the
+/// [limit table](crate::limits)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SizeProblem {
+    /// A side is zero.
+    ZeroSide,
+    /// A side is longer than `max`.
+    SideTooLong {
+        /// The longest side allowed.
+        max: u32,
+        /// Which limit (e.g. `"MAX_TEXTURE_SIDE"`).
+        limit: &'static str,
+    },
+    /// More pixels than `max`.
+    TooManyPixels {
+        /// The most pixels allowed.
+        max: u64,
+        /// Which limit (e.g. `"DecodeLimits::max_pixels"`).
+        limit: &'static str,
+    },
+}
+
 /// An image that could not be created, read or written.
 #[derive(Debug)]
 pub enum ImageError {
-    /// Width or height is zero, or too large to address.
+    /// Width or height is zero, or above a [limit](crate::limits).
     InvalidSize {
         /// Requested width.
         width: u32,
         /// Requested height.
         height: u32,
+        /// What is wrong with it.
+        problem: SizeProblem,
+    },
+    /// The memory for an image or texture of this size could not be
+    /// allocated.
+    OutOfMemory {
+        /// Width.
+        width: u32,
+        /// Height.
+        height: u32,
+        /// The bytes that were asked for.
+        bytes: u64,
     },
     /// The pixel buffer does not match the size.
     BufferLength {
@@ -131,12 +165,33 @@ pub enum ImageError {
 impl fmt::Display for ImageError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::InvalidSize { width, height } => {
-                write!(
+            Self::InvalidSize {
+                width,
+                height,
+                problem,
+            } => match problem {
+                SizeProblem::ZeroSide => write!(
                     f,
                     "invalid image size {width}×{height}: both sides must be at least 1"
-                )
-            }
+                ),
+                SizeProblem::SideTooLong { max, limit } => write!(
+                    f,
+                    "image size {width}×{height} is too large: sides may be at most {max} pixels ({limit})"
+                ),
+                SizeProblem::TooManyPixels { max, limit } => write!(
+                    f,
+                    "image size {width}×{height} has {} pixels, too many: at most {max} are allowed ({limit})",
+                    *width as u64 * *height as u64
+                ),
+            },
+            Self::OutOfMemory {
+                width,
+                height,
+                bytes,
+            } => write!(
+                f,
+                "not enough memory for a {width}×{height} image ({bytes} bytes)"
+            ),
             Self::BufferLength { expected, actual } => {
                 write!(f, "pixel buffer has {actual} pixels, expected {expected}")
             }
@@ -177,7 +232,7 @@ pub enum SceneError {
         width: u32,
         /// Height in pixels.
         height: u32,
-        /// The largest side, [`MAX_IMAGE_SIDE`](crate::image::MAX_IMAGE_SIDE).
+        /// The largest side, [`MAX_VIEWPORT_SIDE`](crate::limits::MAX_VIEWPORT_SIDE).
         max: u32,
     },
     /// The ambient light or the clear colour is NaN, infinite or negative.

@@ -5,11 +5,9 @@ use std::path::Path;
 
 use typed_math::{Color, Srgba8};
 
-use crate::error::ImageError;
-
-/// Longest image side accepted, far above any GPU texture limit, small
-/// enough that `width · height · 4` never overflows.
-pub const MAX_IMAGE_SIDE: u32 = 1 << 15;
+use crate::error::{ImageError, SizeProblem};
+use crate::limits::DecodeLimits;
+pub use crate::limits::MAX_IMAGE_SIDE;
 
 /// A `width × height` image of sRGB-encoded RGBA8 pixels (straight alpha),
 /// row-major from the top-left — what an `Rgba8UnormSrgb` framebuffer
@@ -31,21 +29,59 @@ pub struct Image {
     pixels: Vec<Color<Srgba8>>,
 }
 
+/// Checks `width × height` against a side limit (named `limit` in the
+/// error) and returns the pixel count.
+pub(crate) fn check_side(
+    width: u32,
+    height: u32,
+    max: u32,
+    limit: &'static str,
+) -> Result<usize, ImageError> {
+    let problem = if width == 0 || height == 0 {
+        SizeProblem::ZeroSide
+    } else if width > max || height > max {
+        SizeProblem::SideTooLong { max, limit }
+    } else {
+        return Ok(width as usize * height as usize);
+    };
+    Err(ImageError::InvalidSize {
+        width,
+        height,
+        problem,
+    })
+}
+
 fn check_size(width: u32, height: u32) -> Result<usize, ImageError> {
-    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
-        return Err(ImageError::InvalidSize { width, height });
-    }
-    Ok(width as usize * height as usize)
+    check_side(width, height, MAX_IMAGE_SIDE, "MAX_IMAGE_SIDE")
+}
+
+/// An empty vector with room for `n` items of a `width × height` image or
+/// texture, or [`ImageError::OutOfMemory`] instead of an abort.
+pub(crate) fn try_with_capacity<T>(
+    n: usize,
+    width: u32,
+    height: u32,
+) -> Result<Vec<T>, ImageError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)
+        .map_err(|_| ImageError::OutOfMemory {
+            width,
+            height,
+            bytes: (n as u64).saturating_mul(size_of::<T>() as u64),
+        })?;
+    Ok(v)
 }
 
 impl Image {
     /// An image filled with `fill`; both sides in `1..=MAX_IMAGE_SIDE`.
     pub fn new(width: u32, height: u32, fill: Color<Srgba8>) -> Result<Self, ImageError> {
         let n = check_size(width, height)?;
+        let mut pixels = try_with_capacity(n, width, height)?;
+        pixels.resize(n, fill);
         Ok(Self {
             width,
             height,
-            pixels: vec![fill; n],
+            pixels,
         })
     }
 
@@ -85,10 +121,12 @@ impl Image {
                 actual,
             });
         }
-        let pixels = bytes
-            .chunks_exact(4)
-            .map(|c| Color::<Srgba8>::new(c[0], c[1], c[2], c[3]))
-            .collect();
+        let mut pixels = try_with_capacity(n, width, height)?;
+        pixels.extend(
+            bytes
+                .chunks_exact(4)
+                .map(|c| Color::<Srgba8>::new(c[0], c[1], c[2], c[3])),
+        );
         Ok(Self {
             width,
             height,
@@ -146,28 +184,58 @@ impl Image {
         Ok(out)
     }
 
-    /// Decodes a PNG of any colour type and bit depth into RGBA8. Pixel
-    /// values are taken as sRGB-encoded (gamma chunks are not applied).
+    /// Decodes a PNG of any colour type and bit depth into RGBA8, within
+    /// the default [`DecodeLimits`] (see the [limit table](crate::limits)).
+    /// Pixel values are taken as sRGB-encoded (gamma chunks are not
+    /// applied).
     pub fn decode_png(bytes: &[u8]) -> Result<Self, ImageError> {
+        Self::decode_png_with(bytes, &DecodeLimits::default())
+    }
+
+    /// Decodes a PNG within `limits`: the size in the header is checked
+    /// before any pixel memory is allocated, and that allocation (exactly
+    /// `4 · width · height` bytes, expanded in place) is fallible.
+    pub fn decode_png_with(bytes: &[u8], limits: &DecodeLimits) -> Result<Self, ImageError> {
         let png_err = |e: png::DecodingError| ImageError::Png {
             path: None,
             message: e.to_string(),
         };
-        let mut decoder = png::Decoder::new(Cursor::new(bytes));
+        let mut decoder = png::Decoder::new_with_limits(
+            Cursor::new(bytes),
+            png::Limits {
+                bytes: limits.max_decoder_bytes,
+            },
+        );
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
         let mut reader = decoder.read_info().map_err(png_err)?;
         // Refuse over-large sizes from the header, before allocating.
         let (width, height) = reader.info().size();
-        check_size(width, height)?;
+        let n = check_limits(width, height, limits)?;
         let size = reader.output_buffer_size().ok_or_else(|| ImageError::Png {
             path: None,
             message: "image too large to decode".into(),
         })?;
-        let mut buf = vec![0; size];
-        let info = reader.next_frame(&mut buf).map_err(png_err)?;
-        check_size(info.width, info.height)?;
-        let data = &buf[..info.buffer_size()];
-        let line = info.line_size;
+        // EXPAND and STRIP_16 leave at most 4 bytes a pixel, so the decoded
+        // frame fits in the pixels it becomes.
+        if size > 4 * n {
+            return Err(ImageError::Png {
+                path: None,
+                message: format!("decoded frame of {size} bytes exceeds 4 bytes a pixel"),
+            });
+        }
+        let mut pixels = try_with_capacity(n, width, height)?;
+        pixels.resize(n, Color::<Srgba8>::TRANSPARENT);
+        let buf: &mut [u8] = bytemuck::cast_slice_mut(&mut pixels);
+        let info = reader.next_frame(&mut buf[..size]).map_err(png_err)?;
+        if (info.width, info.height) != (width, height) {
+            return Err(ImageError::Png {
+                path: None,
+                message: format!(
+                    "frame is {}×{}, the header says {width}×{height}",
+                    info.width, info.height
+                ),
+            });
+        }
         let channels = match info.color_type {
             png::ColorType::Grayscale => 1,
             png::ColorType::GrayscaleAlpha => 2,
@@ -180,20 +248,28 @@ impl Image {
                 });
             }
         };
-        let mut pixels = Vec::with_capacity(info.width as usize * info.height as usize);
-        for row in data.chunks_exact(line) {
-            for px in row[..info.width as usize * channels].chunks_exact(channels) {
-                let [r, g, b, a] = match *px {
-                    [l] => [l, l, l, 255],
-                    [l, a] => [l, l, l, a],
-                    [r, g, b] => [r, g, b, 255],
-                    [r, g, b, a] => [r, g, b, a],
-                    _ => unreachable!("chunks_exact yields `channels` bytes"),
-                };
-                pixels.push(Color::<Srgba8>::new(r, g, b, a));
-            }
+        let (w, line) = (width as usize, info.line_size);
+        if line < w * channels || line * height as usize > size {
+            return Err(ImageError::Png {
+                path: None,
+                message: format!("decoded rows of {line} bytes are too short"),
+            });
         }
-        Self::from_pixels(info.width, info.height, pixels)
+        // Expand in place from the last pixel back: pixel `i` is written to
+        // bytes `4i..4i + 4`, at or after where its source bytes (at
+        // `row · line + col · channels`) lie, so no source is overwritten
+        // before it is read.
+        for i in (0..n).rev() {
+            let src = (i / w) * line + (i % w) * channels;
+            let [r, g, b, a] = match channels {
+                1 => [buf[src], buf[src], buf[src], 255],
+                2 => [buf[src], buf[src], buf[src], buf[src + 1]],
+                3 => [buf[src], buf[src + 1], buf[src + 2], 255],
+                _ => [buf[src], buf[src + 1], buf[src + 2], buf[src + 3]],
+            };
+            buf[4 * i..4 * i + 4].copy_from_slice(&[r, g, b, a]);
+        }
+        Self::from_pixels(width, height, pixels)
     }
 
     /// Writes the image as a PNG file.
@@ -215,6 +291,27 @@ impl Image {
         })?;
         Self::decode_png(&bytes).map_err(|e| with_path(e, path))
     }
+}
+
+/// Checks a PNG header's size against `limits`; returns the pixel count.
+fn check_limits(width: u32, height: u32, limits: &DecodeLimits) -> Result<usize, ImageError> {
+    let (max, limit) = if limits.max_side < MAX_IMAGE_SIDE {
+        (limits.max_side, "DecodeLimits::max_side")
+    } else {
+        (MAX_IMAGE_SIDE, "MAX_IMAGE_SIDE")
+    };
+    let n = check_side(width, height, max, limit)?;
+    if n as u64 > limits.max_pixels {
+        return Err(ImageError::InvalidSize {
+            width,
+            height,
+            problem: SizeProblem::TooManyPixels {
+                max: limits.max_pixels,
+                limit: "DecodeLimits::max_pixels",
+            },
+        });
+    }
+    Ok(n)
 }
 
 fn with_path(e: ImageError, path: &Path) -> ImageError {

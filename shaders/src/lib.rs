@@ -13,6 +13,7 @@ pub mod error;
 mod id;
 pub mod image;
 pub mod layout;
+pub mod limits;
 pub mod mesh;
 pub mod raster_state;
 pub mod scene;
@@ -21,8 +22,9 @@ pub mod texture;
 pub mod uniforms;
 
 pub use backend::Backend;
-pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError};
+pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError, SizeProblem};
 pub use image::Image;
+pub use limits::DecodeLimits;
 pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, smooth_normals};
 pub use raster_state::{CullMode, DepthCompare, FrontFace, RasterState};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};

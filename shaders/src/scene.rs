@@ -113,7 +113,9 @@ impl Camera {
         self.width as f32 / self.height as f32
     }
 
-    /// The projection matrix, checked.
+    /// The projection matrix, checked: the viewport within
+    /// [`MAX_VIEWPORT_SIDE`](crate::limits::MAX_VIEWPORT_SIDE), the
+    /// parameters in range, and the matrix finite and invertible.
     pub fn view_to_clip(&self) -> Result<Mat4<View, Clip>, SceneError> {
         if self.width == 0 || self.height == 0 {
             return Err(SceneError::EmptyViewport {
@@ -121,7 +123,7 @@ impl Camera {
                 height: self.height,
             });
         }
-        let max = crate::image::MAX_IMAGE_SIDE;
+        let max = crate::limits::MAX_VIEWPORT_SIDE;
         if self.width > max || self.height > max {
             return Err(SceneError::ViewportTooLarge {
                 width: self.width,
@@ -130,7 +132,7 @@ impl Camera {
             });
         }
         let aspect = self.aspect();
-        match self.projection {
+        let proj = match self.projection {
             Projection::Perspective { fov_y, near, far } => Mat4::perspective(fov_y, aspect, near, far)
                 .ok_or_else(|| {
                     SceneError::InvalidCamera(format!(
@@ -145,10 +147,22 @@ impl Camera {
                     ))
                 })
             }
+        }?;
+        // Parameters in range can still be too extreme for f32 (a fov of
+        // 1e-39 rad, a height of 1e-40): such a matrix maps everything to
+        // infinity or onto a plane, and nothing would be drawn.
+        if proj.try_inverse().is_none() {
+            return Err(SceneError::InvalidCamera(format!(
+                "the projection matrix is not finite or is singular: {:?} at aspect {aspect} is too extreme for f32",
+                self.projection
+            )));
         }
+        Ok(proj)
     }
 
-    /// World → clip: projection after view.
+    /// World → clip: projection after view, checked like
+    /// [`view_to_clip`](Camera::view_to_clip); the product must be finite
+    /// and invertible too.
     pub fn world_to_clip(&self) -> Result<Mat4<World, Clip>, SceneError> {
         if !self.view.is_finite() || !self.position.is_finite() {
             return Err(SceneError::InvalidCamera(
@@ -169,7 +183,13 @@ impl Camera {
                 self.position
             )));
         }
-        Ok(self.view.then(self.view_to_clip()?))
+        let world_to_clip = self.view.then(self.view_to_clip()?);
+        if world_to_clip.try_inverse().is_none() {
+            return Err(SceneError::InvalidCamera(
+                "view and projection together give a non-finite or singular matrix (too extreme for f32)".into(),
+            ));
+        }
+        Ok(world_to_clip)
     }
 }
 
@@ -429,7 +449,10 @@ impl Scene {
         self
     }
 
-    /// Checks everything a backend relies on.
+    /// Checks everything a backend relies on: the camera (see
+    /// [`Camera::world_to_clip`]: a viewport within the
+    /// [limits](crate::limits), a finite and invertible view and
+    /// projection), colours, lights, transforms and materials.
     pub fn validate(&self) -> Result<(), SceneError> {
         self.camera.world_to_clip()?;
         let ok = |c: &[f32]| c.iter().all(|v| v.is_finite() && *v >= 0.0);

@@ -4,7 +4,9 @@
 use typed_math::{Color, LinearRgba, Point2};
 
 use crate::Uv;
-use crate::image::Image;
+use crate::error::ImageError;
+use crate::image::{Image, check_side, try_with_capacity};
+use crate::limits::MAX_TEXTURE_SIDE;
 
 /// How texels are combined between texel centres.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -45,10 +47,15 @@ impl TextureId {
 /// use typed_math::{Color, Point2, Srgba8};
 /// let mut img = Image::new(2, 1, Color::<Srgba8>::new(0, 0, 0, 255)).unwrap();
 /// *img.pixel_mut(1, 0).unwrap() = Color::<Srgba8>::new(255, 255, 255, 255);
-/// let tex = Texture::new(img, FilterMode::Bilinear, AddressMode::ClampToEdge);
+/// let tex = Texture::new(img, FilterMode::Bilinear, AddressMode::ClampToEdge).unwrap();
 /// // Halfway between the two texel centres: half the *linear* light.
 /// let mid = tex.sample(Point2::new(0.5, 0.5));
 /// assert!((mid.r() - 0.5).abs() < 1e-6);
+///
+/// // Wider than a GPU texture may be: refused on every backend.
+/// let wide = Image::new(16385, 1, Color::<Srgba8>::new(0, 0, 0, 255)).unwrap();
+/// let err = Texture::new(wide, FilterMode::Nearest, AddressMode::Repeat).unwrap_err();
+/// assert_eq!(err.to_string(), "image size 16385×1 is too large: sides may be at most 16384 pixels (MAX_TEXTURE_SIDE)");
 /// ```
 #[derive(Debug)]
 pub struct Texture {
@@ -73,19 +80,23 @@ impl Clone for Texture {
 
 impl Texture {
     /// A texture of `image` sampled with `filter` and `address`.
-    pub fn new(image: Image, filter: FilterMode, address: AddressMode) -> Self {
-        let linear = image
-            .pixels()
-            .iter()
-            .map(|p| p.to_linear().to_glam())
-            .collect();
-        Self {
+    ///
+    /// Errors if a side is above [`MAX_TEXTURE_SIDE`] (what GPUs allow;
+    /// see the [limit table](crate::limits)), or if the memory for the
+    /// texture's linear copy (16 bytes a texel, for the CPU sampler) cannot
+    /// be allocated.
+    pub fn new(image: Image, filter: FilterMode, address: AddressMode) -> Result<Self, ImageError> {
+        let (w, h) = (image.width(), image.height());
+        let n = check_side(w, h, MAX_TEXTURE_SIDE, "MAX_TEXTURE_SIDE")?;
+        let mut linear = try_with_capacity(n, w, h)?;
+        linear.extend(image.pixels().iter().map(|p| p.to_linear().to_glam()));
+        Ok(Self {
             id: TextureId::next(),
             image,
             linear,
             filter,
             address,
-        }
+        })
     }
 
     /// Identity of the texture's contents.
@@ -146,7 +157,7 @@ impl Texture {
 
 /// A texel coordinate within one f32 rounding (relative) of an integer,
 /// snapped to it: `uv = i / size` rounded to f32 then picks texel `i` for
-/// every size up to [`MAX_IMAGE_SIDE`](crate::image::MAX_IMAGE_SIDE)
+/// every size up to [`MAX_TEXTURE_SIDE`]
 /// (unsnapped, e.g. `(13.0 / 22.0) · 22.0` is 12.999999 and would pick 12).
 fn snap(x: f32) -> f32 {
     let r = x.round();

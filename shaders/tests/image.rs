@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
-use shaders::image::MAX_IMAGE_SIDE;
-use shaders::{Image, ImageError};
+use shaders::limits::{MAX_DECODE_PIXELS, MAX_IMAGE_SIDE};
+use shaders::{DecodeLimits, Image, ImageError, SizeProblem};
 use typed_math::{Color, Srgba8};
 
 fn rgba(r: u8, g: u8, b: u8, a: u8) -> Color<Srgba8> {
@@ -292,8 +292,20 @@ fn zero_and_over_large_sizes_are_invalid() {
         (1, max + 1),
         (u32::MAX, u32::MAX),
     ] {
+        let expected = if w == 0 || h == 0 {
+            SizeProblem::ZeroSide
+        } else {
+            SizeProblem::SideTooLong {
+                max,
+                limit: "MAX_IMAGE_SIDE",
+            }
+        };
         match Image::new(w, h, fill) {
-            Err(ImageError::InvalidSize { width, height }) => assert_eq!((width, height), (w, h)),
+            Err(ImageError::InvalidSize {
+                width,
+                height,
+                problem,
+            }) => assert_eq!((width, height, problem), (w, h, expected)),
             other => panic!("Image::new({w}, {h}): expected InvalidSize, got {other:?}"),
         }
         assert!(matches!(
@@ -311,9 +323,19 @@ fn zero_and_over_large_sizes_are_invalid() {
 }
 
 #[test]
-fn invalid_size_message_names_the_size() {
+fn invalid_size_message_says_what_is_wrong() {
     let e = Image::new(0, 5, rgba(0, 0, 0, 0)).unwrap_err();
-    assert!(e.to_string().contains("0×5"), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "invalid image size 0×5: both sides must be at least 1"
+    );
+    let e = Image::new(100_000, 100_000, rgba(0, 0, 0, 0)).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "image size 100000×100000 is too large: sides may be at most 32768 pixels (MAX_IMAGE_SIDE)"
+    );
+    let e = Image::new(32769, 1, rgba(0, 0, 0, 0)).unwrap_err();
+    assert!(e.to_string().contains("at most 32768 pixels"), "{e}");
 }
 
 #[test]
@@ -330,9 +352,67 @@ fn decoding_an_over_large_png_is_invalid_size() {
         &vec![0; w.div_ceil(8) as usize],
     );
     match Image::decode_png(&bytes) {
-        Err(ImageError::InvalidSize { width, height }) => assert_eq!((width, height), (w, 1)),
+        Err(ImageError::InvalidSize {
+            width,
+            height,
+            problem: SizeProblem::SideTooLong { max, .. },
+        }) => assert_eq!((width, height, max), (w, 1, MAX_IMAGE_SIDE)),
         other => panic!("expected InvalidSize, got {other:?}"),
     }
+}
+
+/// A PNG header claiming `w × h` RGBA8 pixels, with a tiny bogus IDAT.
+fn huge_header_png(w: u32, h: u32) -> Vec<u8> {
+    let mut ihdr = Vec::new();
+    ihdr.extend_from_slice(&w.to_be_bytes());
+    ihdr.extend_from_slice(&h.to_be_bytes());
+    ihdr.extend_from_slice(&[8, 6, 0, 0, 0]); // depth 8, RGBA, deflate, filter 0, no interlace
+    let mut bytes = b"\x89PNG\r\n\x1a\n".to_vec();
+    chunk(&mut bytes, b"IHDR", &ihdr);
+    chunk(&mut bytes, b"IDAT", &[0x78, 0x9c, 0x03, 0x00]);
+    chunk(&mut bytes, b"IEND", &[]);
+    bytes
+}
+
+#[test]
+fn png_within_the_side_limit_but_over_the_pixel_budget_is_refused() {
+    // 32768×32768 is within MAX_IMAGE_SIDE but would decode to 4 GiB (plus
+    // as much again for the decoder's frame before this check existed).
+    let bytes = huge_header_png(32768, 32768);
+    let e = Image::decode_png(&bytes).unwrap_err();
+    match e {
+        ImageError::InvalidSize {
+            problem: SizeProblem::TooManyPixels { max, limit },
+            ..
+        } => assert_eq!(
+            (max, limit),
+            (MAX_DECODE_PIXELS, "DecodeLimits::max_pixels")
+        ),
+        ref other => panic!("expected TooManyPixels, got {other:?}"),
+    }
+    assert_eq!(
+        e.to_string(),
+        "image size 32768×32768 has 1073741824 pixels, too many: at most 67108864 are allowed (DecodeLimits::max_pixels)"
+    );
+    // The limits are configurable: a smaller side limit is named as such.
+    let limits = DecodeLimits {
+        max_side: 100,
+        ..DecodeLimits::default()
+    };
+    let png = Image::new(101, 1, rgba(0, 0, 0, 255))
+        .unwrap()
+        .encode_png()
+        .unwrap();
+    let e = Image::decode_png_with(&png, &limits).unwrap_err();
+    assert!(e.to_string().contains("(DecodeLimits::max_side)"), "{e}");
+    // A side limit above MAX_IMAGE_SIDE is still MAX_IMAGE_SIDE.
+    let unlimited = DecodeLimits {
+        max_side: u32::MAX,
+        max_pixels: u64::MAX,
+        ..DecodeLimits::default()
+    };
+    let e = Image::decode_png_with(&huge_header_png(40_000, 1), &unlimited).unwrap_err();
+    assert!(e.to_string().contains("(MAX_IMAGE_SIDE)"), "{e}");
 }
 
 /// CRC-32 (ISO-HDLC, as PNG chunks use), bitwise.
@@ -366,16 +446,9 @@ fn over_large_png_header_is_refused_before_decoding() {
     // followed by a tiny, bogus IDAT. The size must be refused from the
     // header alone, as InvalidSize, not by allocating the frame and then
     // failing on the data.
-    let mut ihdr = Vec::new();
-    ihdr.extend_from_slice(&40_000u32.to_be_bytes());
-    ihdr.extend_from_slice(&40_000u32.to_be_bytes());
-    ihdr.extend_from_slice(&[8, 6, 0, 0, 0]); // depth 8, RGBA, deflate, filter 0, no interlace
-    let mut bytes = b"\x89PNG\r\n\x1a\n".to_vec();
-    chunk(&mut bytes, b"IHDR", &ihdr);
-    chunk(&mut bytes, b"IDAT", &[0x78, 0x9c, 0x03, 0x00]);
-    chunk(&mut bytes, b"IEND", &[]);
+    let bytes = huge_header_png(40_000, 40_000);
     match Image::decode_png(&bytes) {
-        Err(ImageError::InvalidSize { width, height }) => {
+        Err(ImageError::InvalidSize { width, height, .. }) => {
             assert_eq!((width, height), (40_000, 40_000))
         }
         other => panic!("expected InvalidSize, got {other:?}"),

@@ -106,7 +106,7 @@ fn scene() -> Scene {
 
 fn texture() -> Arc<Texture> {
     let img = Image::new(2, 2, Color::<Srgba8>::WHITE).unwrap();
-    Arc::new(Texture::new(img, FilterMode::Bilinear, AddressMode::Repeat))
+    Arc::new(Texture::new(img, FilterMode::Bilinear, AddressMode::Repeat).unwrap())
 }
 
 fn invalid_camera(r: Result<impl std::fmt::Debug, SceneError>, what: &str) -> String {
@@ -293,6 +293,89 @@ fn orthographic_height_zero_or_bad_depth_is_an_invalid_camera() {
         let msg = invalid_camera(ortho(h, n, f), &format!("ortho h {h} near {n} far {f}"));
         assert!(msg.contains("orthographic"), "{msg}");
     }
+}
+
+/// Parameters in range whose matrices are not finite or are singular in
+/// f32: they passed validation once and rendered only the clear colour.
+#[test]
+fn cameras_too_extreme_for_f32_are_invalid_cameras() {
+    let with = |projection| {
+        let mut s = scene();
+        s.camera.projection = projection;
+        s.validate()
+    };
+    let cases = [
+        Projection::Perspective {
+            fov_y: typed_math::rads(1e-39),
+            near: 0.1,
+            far: 100.0,
+        },
+        Projection::Orthographic {
+            height: 1e-40,
+            near: 0.1,
+            far: 100.0,
+        },
+        Projection::Orthographic {
+            height: 3e38,
+            near: 0.1,
+            far: 100.0,
+        },
+    ];
+    for projection in cases {
+        let msg = invalid_camera(with(projection), &format!("{projection:?}"));
+        assert!(
+            msg.contains("not finite or is singular"),
+            "{projection:?}: {msg}"
+        );
+        assert_eq!(
+            SceneError::InvalidCamera(msg.clone()).to_string(),
+            format!("invalid camera: {msg}")
+        );
+    }
+    // Small but representable values still work.
+    assert_eq!(
+        with(Projection::Perspective {
+            fov_y: degs(0.01),
+            near: 1e-4,
+            far: 1e6
+        }),
+        Ok(())
+    );
+    // A view and a projection each fine, whose product's determinant
+    // overflows: the product is checked too.
+    let mut s = scene();
+    s.camera.view = typed_math::Mat4::from_glam(glam::Mat4::from_scale(glam::Vec3::splat(1e12)));
+    s.camera.position = Point3::ORIGIN;
+    s.camera.projection = Projection::Orthographic {
+        height: 1e-12,
+        near: 0.1,
+        far: 100.0,
+    };
+    assert!(s.camera.view_to_clip().is_ok());
+    let msg = invalid_camera(s.validate(), "huge view scale");
+    assert!(msg.contains("view and projection together"), "{msg}");
+}
+
+#[test]
+fn viewports_above_max_viewport_side_are_refused_like_the_gpu_does() {
+    let max = shaders::limits::MAX_VIEWPORT_SIDE;
+    assert_eq!(max, 16384);
+    let mut s = scene();
+    (s.camera.width, s.camera.height) = (max + 1, 1);
+    assert_eq!(
+        s.validate(),
+        Err(SceneError::ViewportTooLarge {
+            width: max + 1,
+            height: 1,
+            max
+        })
+    );
+    assert_eq!(
+        s.validate().unwrap_err().to_string(),
+        "camera viewport is 16385×1: sides may be at most 16384 pixels"
+    );
+    (s.camera.width, s.camera.height) = (max, 1);
+    assert_eq!(s.validate(), Ok(()));
 }
 
 #[test]

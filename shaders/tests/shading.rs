@@ -249,7 +249,8 @@ fn textured_multiplies_texel_base_and_vertex_colour_then_lights() {
         img,
         shaders::FilterMode::Nearest,
         shaders::AddressMode::Repeat,
-    );
+    )
+    .unwrap();
     let inst = instance(Color::<LinearRgba>::new(0.5, 1.0, 1.0, 1.0));
     let f = frame(Point3::ORIGIN, 0.0, &[directional(Vec3::Y, 1.0)]);
     let v = varyings(Normal3::new(0.0, 1.0, 0.0));

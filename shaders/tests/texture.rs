@@ -29,7 +29,7 @@ fn texture(
     filter: FilterMode,
     address: AddressMode,
 ) -> Texture {
-    Texture::new(Image::from_pixels(w, h, pixels).unwrap(), filter, address)
+    Texture::new(Image::from_pixels(w, h, pixels).unwrap(), filter, address).unwrap()
 }
 
 /// A `w × 1` texture whose texel `i` has red code `i` (so the sampled red
