@@ -130,6 +130,10 @@ impl GpuBackend {
             return Err(GpuError::Image(shaders::ImageError::InvalidSize {
                 width: w,
                 height: h,
+                problem: shaders::SizeProblem::SideTooLong {
+                    max,
+                    limit: "this GPU's max_texture_dimension_2d",
+                },
             }));
         }
         let Self {

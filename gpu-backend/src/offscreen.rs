@@ -2,6 +2,7 @@
 //! target into an [`Image`].
 
 use shaders::Image;
+use typed_math::{Color, Srgba8};
 
 use crate::context::GpuContext;
 use crate::error::GpuError;
@@ -113,20 +114,25 @@ impl Offscreen {
                 "the buffer was not mapped after the frame finished: {e}"
             ))),
         });
-        let bytes = mapped.and_then(|()| {
+        let image = mapped.and_then(|()| {
             let view = slice
                 .get_mapped_range()
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
             let padded = padded_row_bytes(self.width) as usize;
             let row = self.width as usize * 4;
-            let mut bytes = Vec::with_capacity(row * self.height as usize);
-            for r in view.chunks_exact(padded) {
-                bytes.extend_from_slice(&r[..row]);
+            // One fallible allocation: too little memory is an error.
+            let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
+            for (dst, src) in image
+                .as_bytes_mut()
+                .chunks_exact_mut(row)
+                .zip(view.chunks_exact(padded))
+            {
+                dst.copy_from_slice(&src[..row]);
             }
-            Ok(bytes)
+            Ok(image)
         });
         // Unmapped on every path, so that the next frame can copy into it.
         self.readback.unmap();
-        Ok(Image::from_rgba8(self.width, self.height, &bytes?)?)
+        image
     }
 }

@@ -84,12 +84,32 @@ fn invalid_scenes_are_errors() {
         ),
         "{err:?}"
     );
-    // Larger than this device's texture limit (16384 on lavapipe): refused too.
+    // Above the shared viewport limit (16384, what lavapipe allows):
+    // refused by the scene check, the same as on the CPU backend.
+    camera.width = shaders::limits::MAX_VIEWPORT_SIDE + 1;
+    let err = gpu.render(&Scene::new(camera)).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            GpuError::Scene(shaders::SceneError::ViewportTooLarge { .. })
+        ),
+        "{err:?}"
+    );
+    // Above this device's own texture limit, where that is lower: refused too.
     let limit = gpu.context().device.limits().max_texture_dimension_2d;
-    if limit < shaders::image::MAX_IMAGE_SIDE {
+    if limit < shaders::limits::MAX_VIEWPORT_SIDE {
         camera.width = limit + 1;
         let err = gpu.render(&Scene::new(camera)).unwrap_err();
-        assert!(matches!(err, GpuError::Image(_)), "{err:?}");
+        assert!(
+            matches!(
+                err,
+                GpuError::Image(shaders::ImageError::InvalidSize {
+                    problem: shaders::SizeProblem::SideTooLong { .. },
+                    ..
+                })
+            ),
+            "{err:?}"
+        );
     }
     // An empty scene renders the clear colour.
     camera.width = 8;

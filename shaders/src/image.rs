@@ -154,6 +154,11 @@ impl Image {
     pub fn as_bytes(&self) -> &[u8] {
         bytemuck::cast_slice(&self.pixels)
     }
+    /// The pixels as tightly packed RGBA8 bytes, mutable (a backend fills
+    /// an [`Image::new`] this way, without a second buffer).
+    pub fn as_bytes_mut(&mut self) -> &mut [u8] {
+        bytemuck::cast_slice_mut(&mut self.pixels)
+    }
     /// The pixel at column `x`, row `y`, or `None` outside the image.
     pub fn pixel(&self, x: u32, y: u32) -> Option<Color<Srgba8>> {
         (x < self.width && y < self.height).then(|| self.pixels[self.index(x, y)])

@@ -185,8 +185,12 @@ impl Target {
 
     /// The colour buffer as an RGBA8 sRGB image (linear targets are encoded,
     /// rounding to nearest).
+    /// Too little memory for the image is
+    /// [`ImageError::OutOfMemory`](shaders::ImageError::OutOfMemory), not
+    /// an abort.
     pub fn to_image(&self) -> Result<Image, ImageError> {
-        let mut pixels = Vec::with_capacity(self.width as usize * self.height as usize);
+        let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
+        let pixels = image.pixels_mut();
         for y in 0..self.height {
             for x in 0..self.width {
                 let i = self.offset(x, y);
@@ -194,10 +198,11 @@ impl Target {
                     ColorTiles::Srgb8(px) => px[i],
                     ColorTiles::Linear(px) => encode_pixel(Color::<LinearRgba>::from_array(px[i])),
                 };
-                pixels.push(Color::<Srgba8>::new(r, g, b, a));
+                pixels[y as usize * self.width as usize + x as usize] =
+                    Color::<Srgba8>::new(r, g, b, a);
             }
         }
-        Image::from_pixels(self.width, self.height, pixels)
+        Ok(image)
     }
 
     /// Splits the target into independent mutable tiles, in tile order.
