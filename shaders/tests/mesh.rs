@@ -783,6 +783,17 @@ fn obj_extreme_indices_are_errors_not_panics_or_wraps() {
 }
 
 #[test]
+fn obj_polylines_stay_ignored_lines() {
+    // tobj triangulates an `l` line of three or more points like a face;
+    // its indices (here far out of range) must not reach tobj either.
+    let text = format!("{TRI}l 1 2 3\nl 1 {} 3 2\nf 1 2 3\n", i64::MAX);
+    let m = parse_obj(&text).unwrap();
+    assert_eq!(m.triangles(), &[[0, 1, 2]]);
+    let e = obj_err(&format!("{TRI}l 1 2 3 1\n"));
+    assert!(e.message.contains("no triangles"), "{e}");
+}
+
+#[test]
 fn obj_face_without_vertices_is_an_error() {
     let e = obj_err(&format!("{TRI}f\n"));
     assert_eq!(e.line, Some(4));

@@ -108,6 +108,21 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
     // and drop that line. The mark is not a line: numbers stay the same.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     check_faces(text).map_err(|(line, message)| err(Some(line), message))?;
+    // tobj reads `l` lines as faces (a polyline of four points became two
+    // triangles); blanked, they stay lines and are ignored, and the line
+    // numbers stay the same.
+    let is_polyline = |line: &str| line.split_whitespace().next() == Some("l");
+    let without_polylines: String;
+    let for_tobj = if text.lines().any(is_polyline) {
+        without_polylines = text
+            .lines()
+            .map(|line| if is_polyline(line) { "" } else { line })
+            .collect::<Vec<_>>()
+            .join("\n");
+        without_polylines.as_str()
+    } else {
+        text
+    };
     // `..Default::default()` covers the fields tobj's optional features add.
     #[allow(clippy::needless_update)]
     let options = tobj::LoadOptions {
@@ -117,7 +132,7 @@ fn parse(text: &str, path: &Path) -> Result<Mesh, ObjError> {
         ignore_lines: true,
         ..Default::default()
     };
-    let (models, _materials) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
+    let (models, _materials) = tobj::load_obj_buf(&mut for_tobj.as_bytes(), &options, |_| {
         Err(tobj::LoadError::OpenFileFailed)
     })
     .map_err(|kind| {
