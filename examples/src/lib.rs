@@ -1,9 +1,12 @@
 //! Shared code of the example programs and cross-backend tests: the named
 //! test scenes, the showcase, image-difference metrics, the viewer's
-//! cameras, and the backend chosen by cargo feature.
+//! cameras, the programs' command-line pieces, image labels, and the
+//! backend chosen by cargo feature.
 #![warn(missing_docs)]
 
 pub mod camera;
+pub mod cli;
+pub mod label;
 pub mod metrics;
 pub mod scenes;
 

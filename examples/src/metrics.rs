@@ -133,3 +133,21 @@ pub fn side_by_side(images: &[&Image]) -> Option<Image> {
     }
     Some(out)
 }
+
+/// [`side_by_side`] with each panel's name drawn at its top-left corner,
+/// white on black, so that a reader can tell the panels apart.
+pub fn labelled_side_by_side(panels: &[(&Image, &str)]) -> Option<Image> {
+    let images: Vec<&Image> = panels.iter().map(|(img, _)| *img).collect();
+    let mut out = side_by_side(&images)?;
+    let scale = crate::label::scale_for(out.height());
+    let (white, black) = (
+        Color::<Srgba8>::new(255, 255, 255, 255),
+        Color::<Srgba8>::new(0, 0, 0, 255),
+    );
+    let mut x0 = 0;
+    for (img, name) in panels {
+        crate::label::draw_label(&mut out, x0 + 2, 2, name, scale, white, black);
+        x0 += img.width();
+    }
+    Some(out)
+}

@@ -405,7 +405,19 @@ fn viewer_reports_bad_arguments_without_a_window() {
     };
     let out = run(&["--backend", "tpu"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--backend is gpu or cpu"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("invalid value 'tpu' for '--backend <BACKEND>'")
+            && stderr.contains("[possible values: gpu, cpu]"),
+        "{stderr}"
+    );
+    // --help documents the options and exits 0.
+    let out = run(&["--help"]);
+    assert_eq!(out.status.code(), Some(0));
+    let help = String::from_utf8_lossy(&out.stdout);
+    for option in ["--backend", "--size", "--screenshot-after", "--linger-ms"] {
+        assert!(help.contains(option), "{help}");
+    }
     let out = run(&["no_such_scene"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown scene \"no_such_scene\""));

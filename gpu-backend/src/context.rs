@@ -21,13 +21,69 @@ pub struct GpuContext {
     uncaptured: Arc<Mutex<Option<String>>>,
 }
 
+/// Silences a spurious line from Mesa before a Vulkan instance exists.
+///
+/// Mesa's device-select Vulkan layer connects to Wayland when an instance
+/// is created, and without a valid `XDG_RUNTIME_DIR` libwayland prints
+/// `error: XDG_RUNTIME_DIR is invalid or not set in the environment.`
+/// although nothing is wrong. `NODEVICE_SELECT=1` skips that layer; this
+/// sets it when the line would appear (no `XDG_RUNTIME_DIR` directory) and
+/// the user has not set `NODEVICE_SELECT` or picked a device with
+/// `MESA_VK_DEVICE_SELECT`, and only while the process has a single
+/// thread: changing the environment is sound only then. Returns whether it
+/// set the variable.
+///
+/// [`vulkan_instance`] calls it; a program should also call it first thing
+/// in `main`, before an event loop or a thread pool starts threads (test
+/// harnesses run tests on threads, so there it does nothing:
+/// `scripts/test.sh` exports the variable instead).
+pub fn quiet_mesa_device_select() -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        use std::env;
+        let runtime_dir_ok =
+            env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+        if runtime_dir_ok
+            || env::var_os("NODEVICE_SELECT").is_some()
+            || env::var_os("MESA_VK_DEVICE_SELECT").is_some()
+        {
+            return false;
+        }
+        let single_threaded = std::fs::read_to_string("/proc/self/status")
+            .ok()
+            .and_then(|s| {
+                s.lines()
+                    .find_map(|l| l.strip_prefix("Threads:"))
+                    .map(|n| n.trim() == "1")
+            })
+            .unwrap_or(false);
+        if !single_threaded {
+            return false;
+        }
+        // SAFETY: `set_var` is unsound only when another thread may read or
+        // write the environment at the same time. The process has exactly
+        // one thread (checked just above in /proc/self/status), this one,
+        // and it cannot start another before the call returns.
+        unsafe { env::set_var("NODEVICE_SELECT", "1") };
+        true
+    }
+    #[cfg(not(target_os = "linux"))]
+    false
+}
+
+/// A wgpu instance on the Vulkan backend, created after
+/// [`quiet_mesa_device_select`].
+pub fn vulkan_instance() -> wgpu::Instance {
+    quiet_mesa_device_select();
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = wgpu::Backends::VULKAN;
+    wgpu::Instance::new(desc)
+}
+
 impl GpuContext {
     /// A device on the first Vulkan adapter, without any window.
     pub fn new_headless() -> Result<Self, GpuError> {
-        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = wgpu::Backends::VULKAN;
-        let instance = wgpu::Instance::new(desc);
-        Self::from_instance(&instance, None)
+        Self::from_instance(&vulkan_instance(), None)
     }
 
     /// A device on an adapter of `instance`, compatible with `surface` if

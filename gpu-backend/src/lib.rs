@@ -7,9 +7,15 @@
 //! uniforms straight from the typed `Pod` structs of `shaders`. Runs on any
 //! Vulkan adapter, including Mesa's lavapipe on machines without a GPU.
 //!
-//! With the `surface` feature, [`present::Presenter`] shows frames in a
+//! With the `surface` feature, `present::Presenter` shows frames in a
 //! window: the GPU backend renders straight into the surface texture
 //! ([`GpuBackend::render_to_view`]) and CPU-rendered images are blitted.
+//!
+//! Mesa's device-select layer prints a spurious
+//! `error: XDG_RUNTIME_DIR is invalid or not set in the environment.` when
+//! an instance is created without a runtime dir;
+//! [`quiet_mesa_device_select`] (called by [`vulkan_instance`], and best
+//! called first thing in `main`) avoids it.
 //!
 //! Errors never panic: no adapter, validation, out-of-memory, device loss
 //! and timeouts are all [`GpuError`]s.
@@ -25,7 +31,7 @@ pub mod present;
 mod resources;
 
 pub use backend::GpuBackend;
-pub use context::GpuContext;
+pub use context::{GpuContext, quiet_mesa_device_select, vulkan_instance};
 pub use error::GpuError;
 pub use pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
 #[cfg(feature = "surface")]

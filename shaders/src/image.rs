@@ -205,6 +205,7 @@ impl Image {
             path: None,
             message: e.to_string(),
         };
+        check_palette_chunks(bytes)?;
         let mut decoder = png::Decoder::new_with_limits(
             Cursor::new(bytes),
             png::Limits {
@@ -296,6 +297,35 @@ impl Image {
         })?;
         Self::decode_png(&bytes).map_err(|e| with_path(e, path))
     }
+}
+
+/// Refuses `PLTE` chunks that are not 1 to 256 whole RGB entries: the
+/// `png` crate (0.18.1) checks only that a palette is 3 to 768 bytes, and
+/// its palette expansion slices past the end of one that is not a multiple
+/// of 3 and panics (found by `tests/fuzz.rs`).
+fn check_palette_chunks(bytes: &[u8]) -> Result<(), ImageError> {
+    let mut rest = bytes.get(8..).unwrap_or_default();
+    while let Some(header) = rest.get(..8) {
+        let len = u32::from_be_bytes([header[0], header[1], header[2], header[3]]) as usize;
+        match &header[4..8] {
+            b"PLTE" if len == 0 || len % 3 != 0 || len > 3 * 256 => {
+                return Err(ImageError::Png {
+                    path: None,
+                    message: format!(
+                        "PLTE chunk of {len} bytes: a palette is 1 to 256 RGB entries of 3 bytes"
+                    ),
+                });
+            }
+            b"IEND" => break,
+            _ => {}
+        }
+        // Length, type, data, CRC; a malformed length is the decoder's to report.
+        match len.checked_add(12).and_then(|n| rest.get(n..)) {
+            Some(next) => rest = next,
+            None => break,
+        }
+    }
+    Ok(())
 }
 
 /// Checks a PNG header's size against `limits`; returns the pixel count.

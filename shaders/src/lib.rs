@@ -5,7 +5,41 @@
 //! with sampler settings, the [`Backend`] trait, and the shading models —
 //! each a WGSL source for the GPU and a Rust implementation over typed-math
 //! for the CPU, sharing one set of `Pod` uniform layouts declared once (see
-//! [`layout`]).
+//! [`layout`]). The size limits every backend enforces are in one table,
+//! [`limits`].
+//!
+//! A scene is plain data — a camera, lights, and instances of meshes with
+//! materials — validated once and rendered by any [`Backend`]: here the CPU
+//! one from the `soft-raster` crate (`gpu_backend::GpuBackend` is used the
+//! same way).
+//!
+//! ```
+//! use std::sync::Arc;
+//! use shaders::{generate, Backend, Camera, Instance, Light, Material, Scene, Shading};
+//! use typed_math::{degs, linear_rgb, linear_rgba, Dir3, Mat4, Point3, Vec3};
+//!
+//! // A 160×120 camera three units in front of the origin, looking at it.
+//! let camera = Camera::look_at(Point3::new(0.0, 0.0, 3.0), Point3::ORIGIN, degs(45.0), 160, 120)?;
+//! let mut scene = Scene::new(camera);
+//! scene.add_light(Light::Directional {
+//!     direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).unwrap(),
+//!     color: linear_rgb(1.0, 1.0, 1.0),
+//!     intensity: 1.0,
+//! });
+//! scene.add(Instance {
+//!     mesh: Arc::new(generate::uv_sphere(1.0, 32, 16)?),
+//!     transform: Mat4::IDENTITY,
+//!     material: Material::new(Shading::Lambert, linear_rgba(0.8, 0.3, 0.2, 1.0)),
+//! });
+//! scene.validate()?;
+//!
+//! let image = soft_raster::SoftBackend::new().render(&scene)?;
+//! assert_eq!((image.width(), image.height()), (160, 120));
+//! // The sphere is in the middle, the clear colour in the corner.
+//! assert_ne!(image.pixel(80, 60), image.pixel(0, 0));
+//! // image.save_png("sphere.png")?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod backend;

@@ -13,8 +13,8 @@
 //!
 //! A failing input is written to `target/tmp/fuzz/` and named in the
 //! failure; inputs that once failed are kept below as regression cases
-//! (`OBJ_REGRESSIONS`), and [`parse_obj`]'s own regression tests live in
-//! `tests/mesh.rs`.
+//! (`OBJ_REGRESSIONS`, `PNG_PLTE_14_BYTES`), and [`parse_obj`]'s own
+//! regression tests live in `tests/mesh.rs`.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -37,6 +37,18 @@ const OBJ_REGRESSIONS: &[&str] = &[
     "\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
     "o  quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 9223372036854775808 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nl  1/1/1 2/2/1 3/3/1 4/4/1\n",
 ];
+
+/// A PNG that made the `png` crate (0.18.1) panic, found by this fuzzer
+/// (seed 7, case 8119 of the long run): an indexed 5×3 image whose `PLTE`
+/// chunk is 14 bytes, not a whole number of RGB entries.
+const PNG_PLTE_14_BYTES: &str = "89504e470d0a1a0a0000000d494844520000000500000003020300000026582d6b0000000e504c5445000000ff000000ff000000ff9bc0e13bd3930000000e49444154789c63e15665f1022100046b011bf370fcaa0000000049454e44ae426082";
+
+fn from_hex(hex: &str) -> Vec<u8> {
+    (0..hex.len())
+        .step_by(2)
+        .map(|i| u8::from_str_radix(&hex[i..i + 2], 16).unwrap())
+        .collect()
+}
 
 const OBJ_SEEDS: &[&str] = &[
     "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
@@ -375,6 +387,32 @@ fn obj_regressions_are_errors_or_correct() {
         assert_eq!(loaded, i == 3, "{text:?}");
     }
     assert_eq!(parse_obj(OBJ_REGRESSIONS[3]).unwrap().positions().len(), 3);
+}
+
+#[test]
+fn png_regressions_are_errors() {
+    let found = from_hex(PNG_PLTE_14_BYTES);
+    // The same file with the longest palette the crate accepts, 768
+    // bytes, less one: not whole entries either.
+    let plte_at = 33;
+    let plte_len = 8 + 14 + 4;
+    let mut long = found[..plte_at].to_vec();
+    long.extend_from_slice(&767u32.to_be_bytes());
+    long.extend_from_slice(b"PLTE");
+    long.extend((0..767).map(|i| i as u8));
+    long.extend_from_slice(&[0; 4]);
+    long.extend_from_slice(&found[plte_at + plte_len..]);
+    fix_crcs(&mut long);
+    for (bytes, len) in [(found, 14), (long, 767)] {
+        check_png(&bytes).unwrap();
+        let e = Image::decode_png(&bytes).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "PNG error: PLTE chunk of {len} bytes: a palette is 1 to 256 RGB entries of 3 bytes"
+            )
+        );
+    }
 }
 
 #[test]

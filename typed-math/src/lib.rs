@@ -1,10 +1,10 @@
 //! # typed-math
 //!
-//! Frame-tagged, zero-cost geometry over [glam]: the classic 3D bugs —
-//! adding two points, mixing coordinate frames, transforming a normal with
-//! the point matrix, projecting a direction, passing degrees as radians,
-//! blending sRGB-encoded colours — fail to compile, while the generated code
-//! is that of plain glam.
+//! Frame-tagged, zero-cost geometry over [glam](https://docs.rs/glam): the
+//! classic 3D bugs — adding two points, mixing coordinate frames,
+//! transforming a normal with the point matrix, projecting a direction,
+//! passing degrees as radians, blending sRGB-encoded colours — fail to
+//! compile, while the generated code is that of plain glam.
 //!
 //! ```
 //! use typed_math::prelude::*;
@@ -22,8 +22,44 @@
 //! assert!(pixel.x() > 0.0 && pixel.x() < 1920.0);
 //! ```
 //!
-//! Existing glam code adopts the types gradually: every type has
-//! `from_glam`/`to_glam`, and slices cast both ways without copying.
+//! ## Start here: which type for what
+//!
+//! Every geometric type carries the coordinate frame it lives in
+//! ([`Model`], [`World`], [`View`], or your own from [`frame!`]); values of
+//! different frames never mix.
+//!
+//! | you have | use | because |
+//! |---|---|---|
+//! | a position (vertex, eye, light position) | [`Point3<F>`] | points subtract to vectors, add vectors, and never add to each other |
+//! | a displacement or offset (`b - a`, a velocity, a translation) | [`Vec3<F>`] | vectors add, scale and transform without the translation |
+//! | a direction whose length must be 1 (light or view direction, an axis) | [`Dir3<F>`] | unit length by construction: [`Vec3::normalize`] returns `None` for zero |
+//! | a surface normal (from a mesh or a cross product) | [`Normal3<F>`] | transforms with the inverse-transpose ([`NormalMatrix`], from [`Mat4::normal_matrix`]), so non-uniform scales keep it perpendicular |
+//! | a transform from frame `S` to frame `D` | [`Mat4<S, D>`] | applying it checks the input frame; [`then`](Mat4::then) checks the middle one |
+//! | a rotation or a rigid motion | [`Rotation<F>`], [`Rigid<S, D>`] | cheaper and exactly invertible |
+//! | an angle | [`Angle`] via [`degs`], [`rads`], [`turns`] | no API takes a bare `f32` angle |
+//! | a colour | [`Color<S>`] with a space: [`LinearRgb`], [`Srgba8`], ... | lighting and blending only in linear space; conversions are explicit |
+//! | a point after projection | [`ClipPoint`], then [`Point3<Ndc>`] | the perspective divide is an explicit, fallible step |
+//!
+//! A normal is not a unit direction and a unit direction is not a normal:
+//! [`Normal3::normalize`] gives the `Dir3` of a normal, [`Vec3::to_normal`]
+//! reads a vector as a normal when you know it is one.
+//!
+//! ## The three escape hatches
+//!
+//! Each is explicit, greppable and free at run time:
+//!
+//! 1. **To and from glam:** `from_glam` / `to_glam` on every type (e.g.
+//!    [`Point3::from_glam`]), for code that is not typed yet.
+//! 2. **Reinterpreting a frame:** `retag` (e.g. [`Point3::retag`],
+//!    [`Mat4::retag`]) keeps the numbers and changes the frame tag, where
+//!    you know two frames coincide.
+//! 3. **Zero-copy slices:** `slice_from_glam` / `slice_to_glam` (e.g.
+//!    [`Point3::slice_from_glam`]) view a `&[glam::Vec3]` as
+//!    `&[Point3<F>]` and back without copying (bytemuck casts), so vertex
+//!    buffers cross the boundary as they are.
+//!
+//! Existing glam code adopts the types gradually, one function at a time
+//! (the `glam_interop` example in the `examples` crate walks through it).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 

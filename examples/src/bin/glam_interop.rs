@@ -6,6 +6,11 @@
 use glam::{Mat4 as GMat4, Vec3 as GVec3};
 use typed_math::prelude::*;
 
+/// How far typed and legacy results may differ, per component (absolute):
+/// the typed code sums and multiplies in another order, so f32 rounding
+/// may differ in the last digit.
+const TOLERANCE: f32 = 1e-6;
+
 // Step 0: legacy code, untyped. Nothing says which frame `points` are in,
 // or that `model` must be applied before `view`.
 mod legacy {
@@ -66,8 +71,10 @@ fn main() {
     let c_wrapped = centroid(typed);
     let c_typed = centroid_typed(typed).expect("non-empty");
     println!("centroid: legacy {c_legacy:?}, wrapped {c_wrapped:?}, typed {c_typed:?}");
+    // The wrapper runs the legacy code: bit for bit the same.
     assert_eq!(c_wrapped.to_glam(), c_legacy);
-    assert!(c_typed.abs_diff_eq(c_wrapped, 1e-6));
+    // The typed affine combination rounds differently.
+    assert!(c_typed.abs_diff_eq(c_wrapped, TOLERANCE));
 
     // Existing matrices enter the typed world explicitly, once.
     let model: Mat4<Model, World> = Mat4::from_glam(model_g);
@@ -76,15 +83,20 @@ fn main() {
 
     legacy::to_view(model_g, view_g, &mut raw);
     for (t, l) in typed_out.iter().zip(&raw) {
-        assert!(t.to_glam().abs_diff_eq(*l, 1e-6));
+        assert!(t.to_glam().abs_diff_eq(*l, TOLERANCE));
     }
     println!(
-        "view-space points agree: {:?}",
+        "view-space points, typed: {:?}",
         Point3::slice_to_glam(&typed_out)
     );
+    println!("view-space points, legacy: {raw:?}");
 
     // Step 4: the bug the types now catch. Uncomment to see the message:
     //     let wrong = view.then(model);
     // error[E0308]: mismatched types: expected `Mat4<View, _>`, found `Mat4<Model, World>`
-    println!("all steps agree; see the source for the compile error the types now catch");
+    println!(
+        "all steps agree: the wrapped centroid exactly, the typed centroid and the view-space \
+         points within {TOLERANCE:e} per component (f32 rounding in another order); see the \
+         source for the compile error the types now catch"
+    );
 }

@@ -1,47 +1,62 @@
-//! Renders the showcase scene (the bunny, generated meshes, every material,
-//! three lights, a texture) to `showcase.png` on the backend selected by
-//! cargo feature: `soft` (default, CPU) or `gpu` (wgpu).
+//! Renders the showcase scene (the Stanford bunny, generated meshes, every
+//! shading model, three lights, a texture) to a PNG.
 //!
 //! ```text
-//! cargo run --release -p examples --bin showcase [-- OUTPUT.png [WIDTHxHEIGHT]]
-//! cargo run --release -p examples --features gpu --bin showcase
+//! cargo run --release -p examples --bin showcase                      # CPU: showcase-cpu.png
+//! cargo run --release -p examples --features gpu --bin showcase       # GPU: showcase-gpu.png
+//! cargo run --release -p examples --bin showcase -- --output out.png --size 1920x1080
+//! cargo run --release -p examples --bin showcase -- --help
 //! ```
 
+use std::path::PathBuf;
 use std::time::Instant;
 
-use shaders::Backend;
+use clap::Parser;
+use examples::cli::{BackendChoice, Size};
+
+/// Renders the showcase scene (the Stanford bunny, generated meshes, every
+/// shading model, three lights, a texture) to a PNG.
+#[derive(Parser)]
+#[command(version)]
+struct Args {
+    /// Where to write the PNG [default: showcase-cpu.png or
+    /// showcase-gpu.png, after the backend]
+    #[arg(short, long, value_name = "PATH")]
+    output: Option<PathBuf>,
+    /// Image size
+    #[arg(short, long, value_name = "WIDTHxHEIGHT", default_value = "1280x720")]
+    size: Size,
+    /// Backend to render on [default: gpu if built with `--features gpu`,
+    /// else cpu]
+    #[arg(short, long, value_enum)]
+    backend: Option<BackendChoice>,
+}
 
 fn main() {
-    if let Err(e) = run() {
+    #[cfg(feature = "gpu")]
+    gpu_backend::quiet_mesa_device_select();
+    let args = Args::parse();
+    if let Err(e) = run(args) {
         eprintln!("showcase: {e}");
         std::process::exit(1);
     }
 }
 
-fn parse_size(s: &str) -> Option<(u32, u32)> {
-    let (w, h) = s.split_once('x')?;
-    Some((w.parse().ok()?, h.parse().ok()?))
-}
-
-fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let mut args = std::env::args().skip(1);
-    let out = args.next().unwrap_or_else(|| "showcase.png".into());
-    let (w, h) = match args.next() {
-        Some(s) => {
-            parse_size(&s).ok_or_else(|| format!("size must look like 1280x720, got {s:?}"))?
-        }
-        None => (1280, 720),
-    };
-    let scene = examples::scenes::showcase(w, h)?;
-    let mut backend = examples::selected_backend()?;
+fn run(args: Args) -> Result<(), Box<dyn std::error::Error>> {
+    let backend = args.backend.unwrap_or(BackendChoice::BUILT_DEFAULT);
+    let out = args
+        .output
+        .unwrap_or_else(|| backend.output_name("showcase"));
+    let Size { width, height } = args.size;
+    let scene = examples::scenes::showcase(width, height)?;
     let start = Instant::now();
-    let image = backend.render(&scene).map_err(shaders::RenderError::from)?;
+    let (image, by) = backend.render(&scene)?;
     let elapsed = start.elapsed();
     image.save_png(&out)?;
     println!(
-        "wrote {out} ({w}×{h}, {} instances) with the {} backend in {:.1} ms",
+        "wrote {} ({width}×{height}, {} instances) with {by} in {:.1} ms",
+        out.display(),
         scene.instances.len(),
-        backend.name(),
         elapsed.as_secs_f64() * 1e3
     );
     Ok(())

@@ -5,10 +5,10 @@
 //! cargo run --release -p examples --features viewer --bin viewer -- [SCENE] [OPTIONS]
 //! ```
 //!
-//! Options:
+//! Options (`--help` lists them too):
 //!
 //! - `--backend gpu|cpu` — the backend to start with (default `gpu`);
-//! - `--size WxH` — the initial window size (default 1024x640);
+//! - `--size WIDTHxHEIGHT` — the initial window size (default 1024x640);
 //! - `--screenshot-after N` — render N frames, print `presented N frames`,
 //!   then exit 0 (a headless test mode: the window stays up as long as
 //!   `--linger-ms` says, so a screenshot can be taken);
@@ -44,8 +44,10 @@ use std::io::{Read, Write};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use clap::Parser;
 use examples::camera::{FlyCamera, OrbitCamera};
-use gpu_backend::{GpuBackend, GpuContext, GpuError, Presenter, wgpu};
+use examples::cli::Size;
+use gpu_backend::{GpuBackend, GpuContext, GpuError, Presenter};
 use shaders::{Backend, Projection, RenderError, Scene};
 use soft_raster::SoftBackend;
 use typed_math::{Angle, Point3, Vec3, View, degs};
@@ -63,21 +65,12 @@ const WALK_SPEED: f32 = 2.0;
 /// How often the title (frame time) is refreshed.
 const TITLE_EVERY: Duration = Duration::from_millis(250);
 
-const USAGE: &str = "usage: viewer [SCENE] [--backend gpu|cpu] [--size WxH] \
-                     [--screenshot-after N [--linger-ms MS] [--quit-on-stdin-eof]]";
-
 fn main() {
-    let options = match Options::parse(std::env::args().skip(1)) {
-        Ok(o) => o,
-        Err(e) if e == "help" => {
-            println!("{USAGE}\n(controls: see the top of examples/src/bin/viewer.rs)");
-            return;
-        }
-        Err(e) => {
-            eprintln!("viewer: {e}\n{USAGE}");
-            std::process::exit(2);
-        }
-    };
+    // First, while the process has one thread (winit and the thread pools
+    // start more).
+    gpu_backend::quiet_mesa_device_select();
+    // Bad arguments: clap prints the problem and the usage, exit status 2.
+    let options = Options::parse();
     if let Err(e) = run(options) {
         eprintln!("viewer: {e}");
         std::process::exit(1);
@@ -85,9 +78,11 @@ fn main() {
 }
 
 /// Which backend renders the frames.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 enum Which {
+    /// The GPU backend renders straight into the window's surface.
     Gpu,
+    /// The CPU backend renders; its image is blitted to the surface.
     Cpu,
 }
 
@@ -100,71 +95,39 @@ impl Which {
     }
 }
 
-/// Command-line options.
+/// The showcase (or any named scene) in a window, on the GPU or the CPU
+/// backend, switchable at run time. Orbit camera: left-drag rotates, wheel
+/// zooms, right-drag pans. First-person camera: WASD/QE move (Shift
+/// faster), right-drag or L looks around. C switches camera, B backend, R
+/// resets, Esc quits.
+#[derive(clap::Parser)]
+#[command(version)]
 struct Options {
+    /// The scene to show (`diff --list` names them)
+    #[arg(default_value = "showcase")]
     scene: String,
+    /// The backend to start with
+    #[arg(short, long, value_enum, default_value = "gpu")]
     backend: Which,
-    size: (u32, u32),
+    /// The initial window size
+    #[arg(short, long, value_name = "WIDTHxHEIGHT", default_value = "1024x640")]
+    size: Size,
+    /// Render N frames, print `presented N frames`, then exit 0 (a test mode)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
     screenshot_after: Option<u64>,
+    /// With --screenshot-after, keep the last frame on screen this long
+    /// before exiting, so that a screenshot can be taken
+    #[arg(long = "linger-ms", value_name = "MS", default_value = "0", value_parser = parse_millis)]
     linger: Duration,
+    /// While lingering, exit as soon as standard input is closed
+    #[arg(long)]
     quit_on_stdin_eof: bool,
 }
 
-impl Options {
-    fn parse(mut args: impl Iterator<Item = String>) -> Result<Self, String> {
-        let mut o = Options {
-            scene: "showcase".into(),
-            backend: Which::Gpu,
-            size: (1024, 640),
-            screenshot_after: None,
-            linger: Duration::ZERO,
-            quit_on_stdin_eof: false,
-        };
-        let mut scene = None;
-        while let Some(arg) = args.next() {
-            let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value"));
-            match arg.as_str() {
-                "--backend" => {
-                    o.backend = match value("--backend")?.as_str() {
-                        "gpu" => Which::Gpu,
-                        "cpu" => Which::Cpu,
-                        other => return Err(format!("--backend is gpu or cpu, got {other:?}")),
-                    }
-                }
-                "--size" => {
-                    let v = value("--size")?;
-                    o.size = v
-                        .split_once('x')
-                        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
-                        .filter(|&(w, h): &(u32, u32)| w > 0 && h > 0)
-                        .ok_or_else(|| format!("--size looks like 800x600, got {v:?}"))?;
-                }
-                "--screenshot-after" => {
-                    let v = value("--screenshot-after")?;
-                    let n = v.parse().ok().filter(|&n| n > 0);
-                    o.screenshot_after = Some(n.ok_or_else(|| {
-                        format!("--screenshot-after needs a frame count > 0, got {v:?}")
-                    })?);
-                }
-                "--linger-ms" => {
-                    let v = value("--linger-ms")?;
-                    o.linger = Duration::from_millis(
-                        v.parse()
-                            .map_err(|_| format!("--linger-ms needs milliseconds, got {v:?}"))?,
-                    );
-                }
-                "--quit-on-stdin-eof" => o.quit_on_stdin_eof = true,
-                "-h" | "--help" => return Err("help".into()),
-                s if s.starts_with('-') => return Err(format!("unknown option {s:?}")),
-                s if scene.is_none() => scene = Some(s.to_string()),
-                s => return Err(format!("unexpected argument {s:?}")),
-            }
-        }
-        if let Some(s) = scene {
-            o.scene = s;
-        }
-        Ok(o)
-    }
+fn parse_millis(s: &str) -> Result<Duration, String> {
+    s.parse()
+        .map(Duration::from_millis)
+        .map_err(|_| format!("expected milliseconds, got {s:?}"))
 }
 
 /// Events sent to the event loop from other threads.
@@ -389,7 +352,10 @@ struct Viewer {
 
 impl Viewer {
     fn new(event_loop: &ActiveEventLoop, options: &Options) -> Result<Self, String> {
-        let (w, h) = options.size;
+        let Size {
+            width: w,
+            height: h,
+        } = options.size;
         let attributes = Window::default_attributes()
             .with_title("typed3d viewer")
             .with_inner_size(PhysicalSize::new(w, h));
@@ -399,9 +365,7 @@ impl Viewer {
                 .map_err(|e| format!("cannot create a window: {e}"))?,
         );
 
-        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = wgpu::Backends::VULKAN;
-        let instance = wgpu::Instance::new(desc);
+        let instance = gpu_backend::vulkan_instance();
         let surface = instance.create_surface(window.clone()).map_err(|e| {
             GpuError::Surface(format!(
                 "cannot create a Vulkan surface for the window ({e}); is a Vulkan driver \
@@ -437,8 +401,9 @@ impl Viewer {
             Projection::Orthographic { .. } => degs(45.0),
         };
         eprintln!(
-            "viewer: {} on {}; surface {}",
+            "viewer: {}, rendered by {}; presented through {} ({})",
             options.scene,
+            describe(options.backend, &gpu),
             gpu.context().adapter_name(),
             presenter.describe()
         );
@@ -490,7 +455,13 @@ impl Viewer {
             return;
         }
         match code {
-            KeyCode::KeyB => self.backend = self.backend.other(),
+            KeyCode::KeyB => {
+                self.backend = self.backend.other();
+                eprintln!(
+                    "viewer: now rendered by {}",
+                    describe(self.backend, &self.gpu)
+                );
+            }
             KeyCode::KeyC => {
                 self.mode = match self.mode {
                     CameraMode::Orbit => {
@@ -640,6 +611,14 @@ impl Viewer {
             "typed3d viewer — {} — {backend} — {camera} camera — {:.1} ms/frame — B backend, C camera",
             self.scene_name, self.frame_ms
         )
+    }
+}
+
+/// What renders the frames on `backend`, for the log.
+fn describe(backend: Which, gpu: &GpuBackend) -> String {
+    match backend {
+        Which::Gpu => format!("the GPU backend on {}", gpu.context().adapter_name()),
+        Which::Cpu => "the CPU backend (soft-raster)".to_string(),
     }
 }
 
