@@ -43,9 +43,13 @@ pub enum DrawError {
 impl fmt::Display for DrawError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::InvalidTargetSize { width, height } if *width == 0 || *height == 0 => write!(
+                f,
+                "invalid render target size {width}×{height}: both sides must be at least 1"
+            ),
             Self::InvalidTargetSize { width, height } => write!(
                 f,
-                "invalid render target size {width}×{height}: both sides must be between 1 and {}",
+                "render target size {width}×{height} is too large: sides may be at most {} pixels (MAX_IMAGE_SIDE)",
                 shaders::image::MAX_IMAGE_SIDE
             ),
             Self::IndexCount {

@@ -189,7 +189,12 @@ fn zero_and_oversized_targets_are_errors() {
                 height: h
             }
         );
-        assert!(e.to_string().contains("invalid render target size"), "{e}");
+        let expected = if w == 0 || h == 0 {
+            "both sides must be at least 1"
+        } else {
+            "is too large: sides may be at most 32768 pixels"
+        };
+        assert!(e.to_string().contains(expected), "{e}");
     }
     assert!(Target::new(1, 1, ColorFormat::Rgba32Float).is_ok());
 }
