@@ -308,7 +308,7 @@ fn check_palette_chunks(bytes: &[u8]) -> Result<(), ImageError> {
     while let Some(header) = rest.get(..8) {
         let len = u32::from_be_bytes([header[0], header[1], header[2], header[3]]) as usize;
         match &header[4..8] {
-            b"PLTE" if len == 0 || len % 3 != 0 || len > 3 * 256 => {
+            b"PLTE" if len == 0 || !len.is_multiple_of(3) || len > 3 * 256 => {
                 return Err(ImageError::Png {
                     path: None,
                     message: format!(

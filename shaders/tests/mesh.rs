@@ -817,8 +817,8 @@ fn obj_forward_reference_is_resolved_within_its_group() {
 
 #[test]
 fn obj_byte_order_mark_is_skipped() {
-    let text = format!("\u{feff}v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n");
-    let m = parse_obj(&text).unwrap();
+    let text = "\u{feff}v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n";
+    let m = parse_obj(text).unwrap();
     let first = m.positions()[m.triangles()[0][0] as usize];
     assert_eq!(first.to_glam().to_array(), [5.0, 0.0, 0.0]);
     // Line numbers are those of the file.
