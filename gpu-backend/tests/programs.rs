@@ -186,11 +186,7 @@ fn quad() -> Arc<Mesh> {
 /// Two texels: red on the left, green on the right, sampled nearest.
 fn red_green() -> Arc<Texture> {
     let image = Image::from_rgba8(2, 1, &[255, 0, 0, 255, 0, 255, 0, 255]).unwrap();
-    Arc::new(Texture::new(
-        image,
-        FilterMode::Nearest,
-        AddressMode::ClampToEdge,
-    ))
+    Arc::new(Texture::new(image, FilterMode::Nearest, AddressMode::ClampToEdge).unwrap())
 }
 
 fn camera(size: u32) -> Camera {

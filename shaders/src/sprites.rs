@@ -121,11 +121,7 @@ pub fn disc_texture(size: u32) -> Result<Texture, ImageError> {
         })
         .collect::<Vec<Color<Srgba8>>>();
     let image = Image::from_pixels(size, size, pixels)?;
-    Ok(Texture::new(
-        image,
-        FilterMode::Bilinear,
-        AddressMode::ClampToEdge,
-    ))
+    Texture::new(image, FilterMode::Bilinear, AddressMode::ClampToEdge)
 }
 
 impl Material {

@@ -95,11 +95,7 @@ pub fn font_atlas() -> Result<Texture, ImageError> {
             }
         }
     }
-    Ok(Texture::new(
-        image,
-        FilterMode::Nearest,
-        AddressMode::ClampToEdge,
-    ))
+    Texture::new(image, FilterMode::Nearest, AddressMode::ClampToEdge)
 }
 
 /// The glyph quads of `labels`, positions in framebuffer pixels (draw with

@@ -62,7 +62,7 @@
 //! use typed_math::{Color, Srgba8, linear_rgb};
 //!
 //! let image = Image::new(2, 2, Color::<Srgba8>::new(200, 180, 90, 255))?;
-//! let texture = Arc::new(Texture::new(image, FilterMode::Bilinear, AddressMode::Repeat));
+//! let texture = Arc::new(Texture::new(image, FilterMode::Bilinear, AddressMode::Repeat)?);
 //! let material = Material::custom::<tint::Shader>(tint::TintParams {
 //!     tint: linear_rgb(1.0, 0.5, 0.2),
 //!     strength: 2.0,
