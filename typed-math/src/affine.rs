@@ -205,3 +205,25 @@ pub fn affine_combination<T: Affine>(points: &[T], weights: &[f32]) -> Option<T>
         });
     Some(first.offset(offset))
 }
+
+/// The mean of `values` (the centroid of points, the average of colours),
+/// without allocating; `None` if there are none.
+///
+/// Sums the offsets from the first value, so points far from the origin
+/// lose no more precision than their spread needs.
+///
+/// ```
+/// use typed_math::{centroid, Point3, World};
+/// let corners = [(0.0, 0.0), (4.0, 0.0), (4.0, 2.0), (0.0, 2.0)]
+///     .map(|(x, y)| Point3::<World>::new(x, y, 0.0));
+/// assert_eq!(centroid(corners), Some(Point3::new(2.0, 1.0, 0.0)));
+/// assert_eq!(centroid(core::iter::empty::<Point3<World>>()), None);
+/// ```
+pub fn centroid<T: Affine, I: IntoIterator<Item = T>>(values: I) -> Option<T> {
+    let mut values = values.into_iter();
+    let first = values.next()?;
+    let (sum, count) = values.fold((T::Diff::ZERO, 1u64), |(sum, n), p| {
+        (sum.add(p.diff(first)), n + 1)
+    });
+    Some(first.offset(sum.scale(1.0 / count as f32)))
+}

@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 
 use crate::value::impl_components;
-use crate::{Frame, Normal3, Vec3};
+use crate::{DotOperand, Frame, Normal3, Vec3};
 
 /// A unit-length direction in frame `F` (light directions, view directions,
 /// unit normals).
@@ -84,9 +84,40 @@ impl<F> Dir3<F> {
     pub const NEG_Z: Self = Self(glam::Vec3::NEG_Z, PhantomData);
 
     /// The direction of `v`, or `None` if `v` is zero or not finite.
+    ///
+    /// Every finite non-zero vector has a direction, including those whose
+    /// squared length underflows or overflows `f32`:
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Vec3, World};
+    /// assert_eq!(Dir3::<World>::new(Vec3::new(1e-40, 0.0, 0.0)), Some(Dir3::X));
+    /// assert_eq!(Dir3::<World>::new(Vec3::new(0.0, -1e30, 0.0)), Some(Dir3::NEG_Y));
+    /// assert_eq!(Dir3::<World>::new(Vec3::new(f32::NAN, 1.0, 0.0)), None);
+    /// ```
     #[inline]
     pub fn new(v: Vec3<F>) -> Option<Self> {
-        v.0.try_normalize().map(|u| Self(u, PhantomData))
+        // What glam's `try_normalize` computes, but only where the squared
+        // length is a normal number: a subnormal one has lost precision.
+        let len2 = v.0.length_squared();
+        if (f32::MIN_POSITIVE..f32::INFINITY).contains(&len2) {
+            return Some(Self(v.0 * (1.0 / crate::math::sqrt(len2)), PhantomData));
+        }
+        Self::new_rescaled(v.0)
+    }
+    /// The slow path of [`new`](Self::new): the squared length was zero,
+    /// subnormal or not finite, so divide by the largest magnitude first
+    /// (scaling to `[1, √3]`) and normalize again.
+    #[cold]
+    fn new_rescaled(v: glam::Vec3) -> Option<Self> {
+        let m = v.abs().max_element();
+        if !(v.is_finite() && m > 0.0) {
+            return None;
+        }
+        let v = v / m;
+        Some(Self(
+            v * (1.0 / crate::math::sqrt(v.length_squared())),
+            PhantomData,
+        ))
     }
     /// Wraps a vector the caller knows to be unit length (checked in debug
     /// builds).
@@ -136,10 +167,65 @@ impl<F> Dir3<F> {
     pub const fn to_normal(self) -> Normal3<F> {
         Normal3::from_glam(self.0)
     }
-    /// Cosine of the angle between two directions.
+    /// Dot product with a direction (the cosine of the angle between
+    /// them), a vector or a normal of the same frame.
     #[inline(always)]
-    pub fn dot(self, other: Self) -> f32 {
-        self.0.dot(other.0)
+    pub fn dot<R: DotOperand<F>>(self, other: R) -> f32 {
+        self.0.dot(other.dot_glam())
+    }
+    /// The mirror direction about the surface with unit normal `normal`:
+    /// `d − 2(d·n)n`. Either side of the normal works.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Vec3, World};
+    /// let down_right = Dir3::<World>::new(Vec3::new(1.0, -1.0, 0.0)).unwrap();
+    /// let up_right = down_right.reflect(Dir3::Y);
+    /// assert!(up_right.abs_diff_eq(Dir3::new(Vec3::new(1.0, 1.0, 0.0)).unwrap(), 1e-6));
+    /// ```
+    #[inline]
+    pub fn reflect(self, normal: Dir3<F>) -> Dir3<F> {
+        let d = self.0;
+        let n = normal.0;
+        renormalized(d - 2.0 * d.dot(n) * n)
+    }
+    /// The refracted direction through a surface with unit normal `normal`
+    /// (pointing to the side the ray comes from, so `self.dot(normal) ≤ 0`)
+    /// and relative index of refraction `eta = n_from / n_to` (Snell's law);
+    /// `None` on total internal reflection, or if `eta` is not finite and
+    /// positive.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Vec3, World};
+    /// // Straight through at normal incidence.
+    /// assert_eq!(Dir3::<World>::NEG_Y.refract(Dir3::Y, 1.0 / 1.5), Some(Dir3::NEG_Y));
+    /// // Leaving glass at a grazing angle: totally reflected.
+    /// let grazing = Dir3::<World>::new(Vec3::new(1.0, -0.2, 0.0)).unwrap();
+    /// assert_eq!(grazing.refract(Dir3::Y, 1.5), None);
+    /// ```
+    #[inline]
+    pub fn refract(self, normal: Dir3<F>, eta: f32) -> Option<Dir3<F>> {
+        if !(eta > 0.0 && eta < f32::INFINITY) {
+            return None;
+        }
+        let (i, n) = (self.0, normal.0);
+        let cos_i = n.dot(i);
+        let k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+        // Also false for NaN.
+        let transmits = k >= 0.0;
+        if !transmits {
+            return None;
+        }
+        let t = eta * i - (eta * cos_i + crate::math::sqrt(k)) * n;
+        Some(renormalized(t))
+    }
+}
+
+impl<F> core::ops::Mul<Dir3<F>> for f32 {
+    type Output = Vec3<F>;
+    /// Scaling a direction gives a vector of that length.
+    #[inline(always)]
+    fn mul(self, d: Dir3<F>) -> Vec3<F> {
+        Vec3::from_glam(self * d.0)
     }
 }
 
@@ -158,4 +244,16 @@ impl<F> core::ops::Mul<f32> for Dir3<F> {
     fn mul(self, s: f32) -> Vec3<F> {
         Vec3::from_glam(self.0 * s)
     }
+}
+
+/// `v` pulled back to unit length by one Newton step of `1/√(v·v)`: for a
+/// `v` already within rounding of unit length (the output of a rotation or
+/// a reflection of a unit vector) it removes the drift without a square
+/// root or a division, so repeated rotations stay unit.
+///
+/// A free function rather than an associated one, so that rustc never
+/// suggests it as a `Dir3` constructor.
+#[inline(always)]
+pub(crate) fn renormalized<F>(v: glam::Vec3) -> Dir3<F> {
+    Dir3(v * (1.5 - 0.5 * v.length_squared()), PhantomData)
 }

@@ -38,7 +38,9 @@ mod angle;
 mod clip;
 mod color;
 mod dir;
+mod dot;
 mod frame;
+mod inverse;
 mod mat3;
 mod mat4;
 mod math;
@@ -58,15 +60,18 @@ mod sphere;
 mod spline;
 mod triangle;
 
-pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
+pub use affine::{
+    AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, centroid, lerp,
+};
 pub use angle::{Angle, degs, rads, turns};
 pub use clip::ClipPoint;
 pub use color::{
-    Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb, LinearRgba,
-    PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba,
-    srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+    AlphaColorSpace, Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb,
+    LinearRgba, PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb,
+    linear_rgba, srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
 };
 pub use dir::Dir3;
+pub use dot::{DotOperand, TangentOperand};
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
 pub use mat3::Mat3;
 pub use mat4::Mat4;
@@ -96,8 +101,8 @@ pub mod prelude {
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
         Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
-        Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads,
-        turns,
+        Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, centroid, degs, lerp,
+        rads, turns,
     };
     pub use crate::{
         Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,

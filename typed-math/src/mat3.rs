@@ -73,15 +73,11 @@ impl<S, D> Mat3<S, D> {
         self.0.determinant()
     }
     /// The inverse map `D → S`, or `None` if the matrix is singular or not
-    /// finite.
+    /// finite; singularity is judged relative to each column's scale, as in
+    /// [`Mat4::try_inverse`](crate::Mat4::try_inverse).
     #[inline]
     pub fn try_inverse(&self) -> Option<Mat3<D, S>> {
-        let det = self.0.determinant();
-        if !det.is_finite() || det == 0.0 {
-            return None;
-        }
-        let inv = self.0.inverse();
-        inv.is_finite().then(|| Mat3::from_glam(inv))
+        crate::inverse::inverse_mat3(self.0).map(Mat3::from_glam)
     }
     /// The inverse-transpose that carries normals from `S` to `D`, or
     /// `None` if the matrix is singular.

@@ -139,21 +139,25 @@ impl<S, D> Mat4<S, D> {
     /// The inverse transform `D → S`, or `None` if the matrix is singular
     /// or not finite.
     ///
+    /// Singularity is judged relative to the scale of each column: every
+    /// column is scaled to a largest magnitude of one, and the matrix is
+    /// singular when those columns span less than 10⁻⁶ of the volume that
+    /// columns of their lengths can span. So any uniform or per-axis scale
+    /// whose inverse `f32` can represent is invertible, and a matrix with
+    /// (nearly) linearly dependent columns is not, whatever its determinant
+    /// rounds to.
+    ///
     /// ```
     /// use typed_math::{Mat4, Model, Point3, Vec3, World};
     /// let m: Mat4<Model, World> = Mat4::translate(Vec3::new(1.0, 2.0, 3.0));
     /// let back: Mat4<World, Model> = m.try_inverse().unwrap();
     /// assert_eq!(back * Point3::new(1.0, 2.0, 3.0), Point3::ORIGIN);
     /// assert!(Mat4::<Model, World>::scale(1.0, 0.0, 1.0).try_inverse().is_none());
+    /// assert!(Mat4::<Model, World>::uniform_scale(1e-20).try_inverse().is_some());
     /// ```
     #[inline]
     pub fn try_inverse(&self) -> Option<Mat4<D, S>> {
-        let det = self.0.determinant();
-        if !det.is_finite() || det == 0.0 {
-            return None;
-        }
-        let inv = self.0.inverse();
-        inv.is_finite().then(|| Mat4::from_glam(inv))
+        crate::inverse::inverse_mat4(self.0).map(Mat4::from_glam)
     }
     /// The inverse-transpose of the linear part, which carries normals from
     /// `S` to `D`; `None` if the linear part is singular.
@@ -167,25 +171,69 @@ impl<S, D> Mat4<S, D> {
     }
 }
 
+/// Smallest sine of the angle between `up` and the view direction that
+/// [`Mat4::look_at`] accepts.
+const LOOK_AT_MIN_SIN: f32 = 1e-6;
+
 impl<S> Mat4<S, View> {
     /// The view transform of a camera at `eye` looking at `target`, with
     /// `up` roughly up (right-handed: the camera looks down -z of
     /// [`View`]). `None` if `eye == target`, `up` is parallel to the view
-    /// direction, or any input is not finite.
+    /// direction (the sine of the angle between them below 10⁻⁶), or any
+    /// input is not finite.
+    ///
+    /// Works at any finite scale: an eye far from the origin or an `up`
+    /// vector of any non-zero length.
+    ///
+    /// ```
+    /// use typed_math::{Mat4, Point3, Vec3, World};
+    /// let eye = Point3::<World>::new(2e19, 0.0, 0.0);
+    /// let view = Mat4::look_at(eye, Point3::ORIGIN, Vec3::new(0.0, 1e30, 0.0)).unwrap();
+    /// assert_eq!(view * eye, Point3::ORIGIN);
+    /// assert!(Mat4::look_at(eye, Point3::ORIGIN, Vec3::X).is_none());
+    /// ```
     #[inline]
     pub fn look_at(eye: Point3<S>, target: Point3<S>, up: Vec3<S>) -> Option<Self> {
-        let forward = (target - eye).normalize()?;
-        forward.to_vec().cross(up).normalize()?;
-        Some(Self::from_glam(glam::camera::rh::view::look_at_mat4(
-            eye.0, target.0, up.0,
-        )))
+        if !(eye.is_finite() && target.is_finite()) {
+            return None;
+        }
+        // Every step goes through `Dir3::new`, which normalizes over the
+        // whole finite range (glam's `look_at` squares the inputs first).
+        let f = (target - eye).normalize()?;
+        let up = up.normalize()?;
+        let side = f.to_vec().cross(up.to_vec());
+        let not_parallel = side.length_squared() >= LOOK_AT_MIN_SIN * LOOK_AT_MIN_SIN;
+        if !not_parallel {
+            return None;
+        }
+        let s = side.normalize()?;
+        let u = s.to_vec().cross(f.to_vec());
+        let (s, u, f) = (s.0, u.0, f.0);
+        let e = eye.0;
+        let m = glam::Mat4::from_cols(
+            glam::Vec4::new(s.x, u.x, -f.x, 0.0),
+            glam::Vec4::new(s.y, u.y, -f.y, 0.0),
+            glam::Vec4::new(s.z, u.z, -f.z, 0.0),
+            glam::Vec4::new(-s.dot(e), -u.dot(e), f.dot(e), 1.0),
+        );
+        m.is_finite().then(|| Self::from_glam(m))
     }
 }
 
 impl Mat4<View, Clip> {
     /// Right-handed perspective projection with depth in [0, 1]
     /// (near → 0, far → 1). `None` unless `0 < fov_y < 180°`,
-    /// `aspect > 0` and `0 < near < far`, all finite.
+    /// `aspect > 0` and `0 < near < far`, all finite, and the matrix they
+    /// give is finite and invertible in `f32` (a field of view or an aspect
+    /// ratio so small that `1 / tan(fov / 2) / aspect` overflows is
+    /// refused, never returned as infinities).
+    ///
+    /// ```
+    /// use typed_math::{rads, degs, Mat4};
+    /// assert!(Mat4::perspective(degs(60.0), 16.0 / 9.0, 0.1, 100.0).is_some());
+    /// assert!(Mat4::perspective(rads(1e-39), 1.0, 0.1, 100.0).is_none());
+    /// assert!(Mat4::perspective(degs(60.0), 1e-39, 0.1, 100.0).is_none());
+    /// ```
     #[inline]
     pub fn perspective(fov_y: Angle, aspect: f32, near: f32, far: f32) -> Option<Self> {
         let fov = fov_y.as_rads();
@@ -196,15 +244,28 @@ impl Mat4<View, Clip> {
             && near > 0.0
             && far > near
             && far.is_finite();
-        ok.then(|| {
-            Self::from_glam(glam::camera::rh::proj::directx::perspective(
-                fov, aspect, near, far,
-            ))
-        })
+        if !ok {
+            return None;
+        }
+        let m = glam::camera::rh::proj::directx::perspective(fov, aspect, near, far);
+        // x and y scales, depth scale and depth offset: each must be a
+        // normal number, or the projection is singular or imprecise.
+        let key = [m.x_axis.x, m.y_axis.y, m.z_axis.z, m.w_axis.z];
+        key.iter()
+            .all(|v| v.is_normal())
+            .then(|| Self::from_glam(m))
     }
     /// Right-handed orthographic projection with depth in [0, 1] of the box
     /// `[left, right] × [bottom, top] × [-far, -near]` in view space.
-    /// `None` for empty or non-finite boxes.
+    /// `None` for empty or non-finite boxes, and for boxes whose extent
+    /// overflows or underflows `f32` (`orthographic(-f32::MAX, f32::MAX,
+    /// ...)` would be a singular matrix).
+    ///
+    /// ```
+    /// use typed_math::Mat4;
+    /// assert!(Mat4::orthographic(-2.0, 2.0, -1.0, 1.0, 0.1, 10.0).is_some());
+    /// assert!(Mat4::orthographic(-f32::MAX, f32::MAX, -1.0, 1.0, 0.1, 10.0).is_none());
+    /// ```
     #[inline]
     pub fn orthographic(
         left: f32,
@@ -218,11 +279,16 @@ impl Mat4<View, Clip> {
             .iter()
             .all(|v| v.is_finite());
         let ok = finite && right > left && top > bottom && far > near;
-        ok.then(|| {
-            Self::from_glam(glam::camera::rh::proj::directx::orthographic(
-                left, right, bottom, top, near, far,
-            ))
-        })
+        if !ok {
+            return None;
+        }
+        let m = glam::camera::rh::proj::directx::orthographic(left, right, bottom, top, near, far);
+        // The three scales must be normal numbers (an extent that overflows
+        // gives a zero scale), and the offsets finite.
+        let scales_ok = [m.x_axis.x, m.y_axis.y, m.z_axis.z]
+            .iter()
+            .all(|v| v.is_normal());
+        (scales_ok && m.is_finite()).then(|| Self::from_glam(m))
     }
 }
 
@@ -240,11 +306,7 @@ impl<S: AffineFrame> Mat4<S, Clip> {
     /// assert!(proj.unproject(ndc).unwrap().abs_diff_eq(p, 1e-4));
     /// ```
     pub fn unproject(&self, ndc: Point3<Ndc>) -> Option<Point3<S>> {
-        let det = self.0.determinant();
-        if !det.is_finite() || det == 0.0 {
-            return None;
-        }
-        let h = self.0.inverse() * ndc.0.extend(1.0);
+        let h = crate::inverse::inverse_mat4(self.0)? * ndc.0.extend(1.0);
         let p = h.truncate() / h.w;
         (h.w != 0.0 && p.is_finite()).then(|| Point3::from_glam(p))
     }

@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 
 use crate::value::{impl_components, impl_linear_ops, impl_tagged_value};
-use crate::{Dir3, Vec3};
+use crate::{Dir3, TangentOperand, Vec3};
 
 /// A surface normal in frame `F`, not necessarily unit length.
 ///
@@ -30,8 +30,8 @@ impl<F> Normal3<F> {
     /// Pairing with a tangent vector: zero when the vector lies in the
     /// surface.
     #[inline(always)]
-    pub fn dot(self, v: Vec3<F>) -> f32 {
-        self.0.dot(v.0)
+    pub fn dot<V: TangentOperand<F>>(self, v: V) -> f32 {
+        self.0.dot(v.dot_glam())
     }
     /// Euclidean length.
     #[inline(always)]
@@ -43,5 +43,17 @@ impl<F> Normal3<F> {
     #[inline]
     pub fn normalize(self) -> Option<Dir3<F>> {
         Dir3::new(Vec3::from_glam(self.0))
+    }
+    /// The unit direction of this normal, or `fallback` for zero or
+    /// non-finite normals.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Normal3, World};
+    /// assert_eq!(Normal3::<World>::new(0.0, 3.0, 0.0).normalize_or(Dir3::Z), Dir3::Y);
+    /// assert_eq!(Normal3::<World>::new(0.0, 0.0, 0.0).normalize_or(Dir3::Z), Dir3::Z);
+    /// ```
+    #[inline]
+    pub fn normalize_or(self, fallback: Dir3<F>) -> Dir3<F> {
+        Dir3::new(Vec3::from_glam(self.0)).unwrap_or(fallback)
     }
 }

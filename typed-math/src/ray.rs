@@ -5,7 +5,7 @@
 //! [`Triangle`](crate::Triangle)) as methods on [`Ray`]. Every one of them
 //! returns `None` rather than panicking on NaN or infinite input.
 
-use crate::{Dir3, Point3};
+use crate::{AffineFrame, Dir3, Mat4, Point3, Rigid, Transform};
 
 /// Implements `Clone`, `Copy`, `PartialEq` and a frame-aware `Debug` for a
 /// plain struct generic over a frame `F`, whose fields are all `Copy`.
@@ -128,5 +128,75 @@ impl<F> Hit<F> {
     #[inline]
     pub fn is_front_face(&self, ray: &Ray<F>) -> bool {
         self.normal.dot(ray.dir) < 0.0
+    }
+}
+
+impl<F> Hit<F> {
+    /// The nearer of two hits (smaller `t`; `self` on a tie).
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Point3, Ray, Sphere, World};
+    /// let ray = Ray::new(Point3::<World>::ORIGIN, Dir3::Z);
+    /// let near = ray.intersect_sphere(&Sphere::new(Point3::new(0.0, 0.0, 3.0), 1.0)).unwrap();
+    /// let far = ray.intersect_sphere(&Sphere::new(Point3::new(0.0, 0.0, 9.0), 1.0)).unwrap();
+    /// assert_eq!(far.nearer(near), near);
+    /// ```
+    #[inline]
+    pub fn nearer(self, other: Self) -> Self {
+        if other.t < self.t { other } else { self }
+    }
+    /// The nearest of any number of hits, or `None` if there are none:
+    /// closest-hit search over a scene without sorting or allocating.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Hit, Point3, Ray, Sphere, World};
+    /// let ray = Ray::new(Point3::<World>::ORIGIN, Dir3::Z);
+    /// let spheres = [9.0, 3.0, -5.0].map(|z| Sphere::new(Point3::new(0.0, 0.0, z), 1.0));
+    /// let hit = Hit::nearest(spheres.iter().filter_map(|s| ray.intersect_sphere(s))).unwrap();
+    /// assert_eq!(hit.t, 2.0);
+    /// ```
+    #[inline]
+    pub fn nearest<I: IntoIterator<Item = Self>>(hits: I) -> Option<Self> {
+        hits.into_iter().reduce(Self::nearer)
+    }
+}
+
+/// A rigid motion moves a ray without changing distances along it.
+///
+/// ```
+/// use typed_math::{Dir3, Model, Point3, Ray, Rigid, Vec3, World};
+/// let pose: Rigid<Model, World> = Rigid::translate(Vec3::new(0.0, 0.0, 5.0));
+/// let ray = pose * Ray::new(Point3::<Model>::ORIGIN, Dir3::X);
+/// assert_eq!(ray, Ray::new(Point3::new(0.0, 0.0, 5.0), Dir3::X));
+/// ```
+impl<S: AffineFrame, D: AffineFrame> Transform<Ray<S>> for Rigid<S, D> {
+    type Output = Ray<D>;
+    #[inline(always)]
+    fn transform(&self, ray: Ray<S>) -> Ray<D> {
+        Ray::new(self.transform(ray.origin), self.transform(ray.dir))
+    }
+}
+
+/// An affine matrix moves a ray's origin and turns its direction, which is
+/// renormalized: under a scale, distances along the new ray differ from
+/// those along the old one by the scale factor. `None` if the matrix maps
+/// the direction to zero or to a non-finite vector.
+///
+/// ```
+/// use typed_math::{Dir3, Mat4, Model, Point3, Ray, World};
+/// let m: Mat4<Model, World> = Mat4::scale(2.0, 2.0, 2.0);
+/// let ray = (m * Ray::new(Point3::<Model>::new(1.0, 0.0, 0.0), Dir3::Y)).unwrap();
+/// assert_eq!(ray, Ray::new(Point3::new(2.0, 0.0, 0.0), Dir3::Y));
+/// assert!((Mat4::<Model, World>::scale(1.0, 0.0, 1.0) * Ray::new(Point3::ORIGIN, Dir3::Y)).is_none());
+/// ```
+impl<S: AffineFrame, D: AffineFrame> Transform<Ray<S>> for Mat4<S, D> {
+    type Output = Option<Ray<D>>;
+    #[inline]
+    fn transform(&self, ray: Ray<S>) -> Option<Ray<D>> {
+        let origin = self.transform(ray.origin);
+        Some(Ray::new(
+            origin,
+            self.transform(ray.dir.to_vec()).normalize()?,
+        ))
     }
 }

@@ -161,7 +161,8 @@ impl<S: AffineFrame, D: AffineFrame> Transform<Dir3<S>> for Rigid<S, D> {
     type Output = Dir3<D>;
     #[inline(always)]
     fn transform(&self, d: Dir3<S>) -> Dir3<D> {
-        Dir3(self.rotation * d.0, PhantomData)
+        // Renormalized like `Rotation * Dir3`, so repeated motions stay unit.
+        crate::dir::renormalized(self.rotation * d.0)
     }
 }
 /// Rigid motions preserve angles, so normals rotate like vectors.

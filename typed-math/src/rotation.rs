@@ -203,7 +203,9 @@ impl<F: AffineFrame> Transform<Dir3<F>> for Rotation<F> {
     type Output = Dir3<F>;
     #[inline(always)]
     fn transform(&self, d: Dir3<F>) -> Dir3<F> {
-        Dir3(self.0 * d.0, PhantomData)
+        // Renormalized so that a direction rotated again and again stays
+        // unit (a quaternion is unit only up to rounding).
+        crate::dir::renormalized(self.0 * d.0)
     }
 }
 /// Rotations are orthogonal, so normals rotate like vectors.

@@ -34,6 +34,25 @@ impl_geometry_value!(Triangle { vertices });
 /// by rounding error.
 const DEGENERATE_SIN2: f32 = 1e-12;
 
+/// The edges of a triangle scaled by `k` (a power of two), and their cross
+/// product; see [`Triangle::frame`].
+struct TriangleFrame<F> {
+    e1: Vec3<F>,
+    e2: Vec3<F>,
+    n: Vec3<F>,
+    k: f32,
+    /// `1 / k`, exact.
+    inv_k: f32,
+}
+
+/// A power of two `k` with `m · k` in `[1, 2)` (clamped to the normal range
+/// of `f32`), for a finite `m > 0`: multiplying by it is exact.
+#[inline]
+fn pow2_reciprocal(m: f32) -> f32 {
+    let exponent = (m.to_bits() >> 23) & 0xff;
+    f32::from_bits((254u32.saturating_sub(exponent)).clamp(1, 254) << 23)
+}
+
 impl<F> Triangle<F> {
     /// The triangle with corners `a, b, c`.
     #[inline(always)]
@@ -43,30 +62,72 @@ impl<F> Triangle<F> {
         }
     }
 
-    /// The edges `b - a`, `c - a`, and their cross product (twice the area
-    /// along the normal), or `None` if the triangle is degenerate or not
-    /// finite.
+    /// The edges `b - a`, `c - a` multiplied by a power of two `k`, their
+    /// cross product, and `k` itself; `None` if the triangle is degenerate
+    /// or not finite.
+    ///
+    /// `k` is one unless the squared lengths of the edges would overflow or
+    /// underflow `f32` (sides beyond about 10⁹ or below about 10⁻⁹); then the
+    /// edges are rescaled to about unit length first, exactly, so every
+    /// triangle with finite edges is handled at its own scale. Lengths
+    /// computed from the scaled edges are divided by `k` again.
     #[inline]
-    fn frame(&self) -> Option<(Vec3<F>, Vec3<F>, Vec3<F>)> {
+    fn frame(&self) -> Option<TriangleFrame<F>> {
         let [a, b, c] = self.vertices;
         let (e1, e2) = (b - a, c - a);
         let n = e1.cross(e2);
-        let n2 = n.length_squared();
         let scale = e1.length_squared() * e2.length_squared();
-        // `!(... > ...)` also rejects NaN; an infinite `scale` means the
-        // edges overflowed and nothing below could be trusted.
-        if !(n2 > DEGENERATE_SIN2 * scale && scale < f32::INFINITY) {
+        if (f32::MIN_POSITIVE..f32::INFINITY).contains(&scale) {
+            // `!(... > ...)` also rejects NaN.
+            let n2 = n.length_squared();
+            if !(n2 > DEGENERATE_SIN2 * scale && n2 < f32::INFINITY) {
+                return None;
+            }
+            return Some(TriangleFrame {
+                e1,
+                e2,
+                n,
+                k: 1.0,
+                inv_k: 1.0,
+            });
+        }
+        Self::frame_rescaled(e1, e2)
+    }
+
+    /// The slow path of [`frame`](Self::frame), for edges whose squared
+    /// lengths leave the normal range of `f32`.
+    #[cold]
+    fn frame_rescaled(e1: Vec3<F>, e2: Vec3<F>) -> Option<TriangleFrame<F>> {
+        if !(e1.is_finite() && e2.is_finite()) {
             return None;
         }
-        Some((e1, e2, n))
+        let m = e1.0.abs().max_element().max(e2.0.abs().max_element());
+        if m == 0.0 {
+            return None;
+        }
+        let k = pow2_reciprocal(m);
+        let (e1, e2) = (e1 * k, e2 * k);
+        let n = e1.cross(e2);
+        let n2 = n.length_squared();
+        let scale = e1.length_squared() * e2.length_squared();
+        let not_degenerate = n2 > DEGENERATE_SIN2 * scale;
+        if !not_degenerate {
+            return None;
+        }
+        Some(TriangleFrame {
+            e1,
+            e2,
+            n,
+            k,
+            inv_k: 1.0 / k,
+        })
     }
 
     /// The unit normal by the right-hand rule, `(b - a) × (c - a)`
     /// normalized; `None` if the triangle is degenerate.
     #[inline]
     pub fn normal(&self) -> Option<Dir3<F>> {
-        let (_, _, n) = self.frame()?;
-        Dir3::new(n)
+        Dir3::new(self.frame()?.n)
     }
 
     /// The plane the triangle lies in, oriented like [`normal`](Self::normal).
@@ -108,8 +169,8 @@ impl<F> Triangle<F> {
     /// [`barycentric`](crate::barycentric) and these `(u, v)`.
     #[inline]
     pub fn barycentric(&self, p: Point3<F>) -> Option<(f32, f32)> {
-        let (e1, e2, n) = self.frame()?;
-        let ap = p - self.vertices[0];
+        let TriangleFrame { e1, e2, n, k, .. } = self.frame()?;
+        let ap = (p - self.vertices[0]) * k;
         let inv = 1.0 / n.length_squared();
         // ap = u·e1 + v·e2 (+ a normal part), so ap × e2 = u·n and
         // e1 × ap = v·n.
@@ -198,7 +259,13 @@ impl<F> Ray<F> {
         triangle: &Triangle<F>,
         culling: Culling,
     ) -> Option<TriangleHit<F>> {
-        let (e1, e2, n) = triangle.frame()?;
+        let TriangleFrame {
+            e1,
+            e2,
+            n,
+            k,
+            inv_k,
+        } = triangle.frame()?;
         let d = self.dir.to_vec();
         let p = d.cross(e2);
         // det = e1 · (d × e2) = -d · n: positive for a front face.
@@ -212,7 +279,9 @@ impl<F> Ray<F> {
             return None;
         }
         let inv = 1.0 / det;
-        let s = self.origin - triangle.vertices[0];
+        // Scaled like the edges, so u and v are unchanged and t comes out
+        // multiplied by k.
+        let s = (self.origin - triangle.vertices[0]) * k;
         let u = s.dot(p) * inv;
         if !(0.0..=1.0).contains(&u) {
             return None;
@@ -222,7 +291,7 @@ impl<F> Ray<F> {
         if !(v >= 0.0 && u + v <= 1.0) {
             return None;
         }
-        let t = e2.dot(q) * inv;
+        let t = e2.dot(q) * inv * inv_k;
         if !crate::ray::is_hit_distance(t) {
             return None;
         }

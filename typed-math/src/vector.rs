@@ -3,7 +3,7 @@
 use core::marker::PhantomData;
 
 use crate::value::{impl_components, impl_linear_ops, impl_tagged_value};
-use crate::{Dir3, Normal3};
+use crate::{Dir3, DotOperand, Normal3};
 
 /// A 2D displacement in frame `F`.
 #[repr(transparent)]
@@ -82,10 +82,17 @@ impl<F> Vec3<F> {
     /// Unit z.
     pub const Z: Self = Self::from_glam(glam::Vec3::Z);
 
-    /// Dot product.
+    /// Dot product with a vector, direction or normal of the same frame.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Vec3, World};
+    /// let v = Vec3::<World>::new(1.0, 2.0, 3.0);
+    /// assert_eq!(v.dot(v), 14.0);
+    /// assert_eq!(v.dot(Dir3::Z), 3.0);
+    /// ```
     #[inline(always)]
-    pub fn dot(self, other: Self) -> f32 {
-        self.0.dot(other.0)
+    pub fn dot<R: DotOperand<F>>(self, other: R) -> f32 {
+        self.0.dot(other.dot_glam())
     }
     /// Right-handed cross product.
     #[inline(always)]
@@ -107,6 +114,18 @@ impl<F> Vec3<F> {
     #[inline]
     pub fn normalize(self) -> Option<Dir3<F>> {
         Dir3::new(self)
+    }
+    /// The unit direction of this vector, or `fallback` for zero or
+    /// non-finite vectors: the branch-light form for hot loops.
+    ///
+    /// ```
+    /// use typed_math::{Dir3, Vec3, World};
+    /// assert_eq!(Vec3::<World>::new(0.0, 0.0, 2.0).normalize_or(Dir3::Y), Dir3::Z);
+    /// assert_eq!(Vec3::<World>::ZERO.normalize_or(Dir3::Y), Dir3::Y);
+    /// ```
+    #[inline]
+    pub fn normalize_or(self, fallback: Dir3<F>) -> Dir3<F> {
+        Dir3::new(self).unwrap_or(fallback)
     }
     /// Component-wise product (non-uniform scaling along the frame's axes).
     #[inline(always)]

@@ -23,8 +23,8 @@ mod transfer;
 
 pub use rgb::{hsl, linear_rgb, linear_rgba, srgb, srgb8, srgba, srgba8};
 pub use space::{
-    ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba, SameColorSpace,
-    Srgb, Srgb8, Srgba, Srgba8,
+    AlphaColorSpace, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
+    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8,
 };
 pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 
@@ -129,6 +129,29 @@ impl<S: ColorSpace> Color<S> {
     pub fn slice_to_storage_mut(values: &mut [Self]) -> &mut [S::Storage] {
         bytemuck::cast_slice_mut(values)
     }
+}
+
+/// The constants every space shares, in one generic impl so that
+/// `Color::WHITE` needs no turbofish where the space is known.
+///
+/// ```
+/// use typed_math::{Color, LinearRgb, LinearRgba, Srgba8};
+/// let background: Color<LinearRgb> = Color::BLACK;
+/// let clear: Color<Srgba8> = Color::TRANSPARENT;
+/// fn tint(c: Color<LinearRgba>) -> f32 { c.r() }
+/// assert_eq!(tint(Color::WHITE), 1.0);
+/// assert_eq!((background, clear.a()), (Color::<LinearRgb>::new(0.0, 0.0, 0.0), 0));
+/// ```
+impl<S: ColorSpace> Color<S> {
+    /// Black: no light (opaque where the space has alpha).
+    pub const BLACK: Self = Self::from_storage(S::BLACK_STORAGE);
+    /// Reference white (opaque where the space has alpha).
+    pub const WHITE: Self = Self::from_storage(S::WHITE_STORAGE);
+}
+
+impl<S: AlphaColorSpace> Color<S> {
+    /// Transparent black, `(0, 0, 0, 0)`.
+    pub const TRANSPARENT: Self = Self::from_storage(S::TRANSPARENT_STORAGE);
 }
 
 impl<S: LinearColorSpace> Color<S> {

@@ -149,11 +149,6 @@ fn luminance(r: f32, g: f32, b: f32) -> f32 {
 }
 
 impl Color<LinearRgb> {
-    /// Black: no light.
-    pub const BLACK: Self = Self::new(0.0, 0.0, 0.0);
-    /// Reference white.
-    pub const WHITE: Self = Self::new(1.0, 1.0, 1.0);
-
     /// A linear-light colour from its channels.
     #[inline(always)]
     pub const fn new(r: f32, g: f32, b: f32) -> Self {
@@ -199,13 +194,6 @@ impl Color<LinearRgb> {
 }
 
 impl Color<LinearRgba> {
-    /// Opaque black.
-    pub const BLACK: Self = Self::new(0.0, 0.0, 0.0, 1.0);
-    /// Opaque reference white.
-    pub const WHITE: Self = Self::new(1.0, 1.0, 1.0, 1.0);
-    /// Fully transparent (black, alpha 0).
-    pub const TRANSPARENT: Self = Self::new(0.0, 0.0, 0.0, 0.0);
-
     /// A linear-light colour from its channels and straight alpha.
     #[inline(always)]
     pub const fn new(r: f32, g: f32, b: f32, a: f32) -> Self {
@@ -253,13 +241,6 @@ impl Color<LinearRgba> {
 }
 
 impl Color<PremultipliedRgba> {
-    /// Opaque black.
-    pub const BLACK: Self = Self::new(0.0, 0.0, 0.0, 1.0);
-    /// Opaque reference white.
-    pub const WHITE: Self = Self::new(1.0, 1.0, 1.0, 1.0);
-    /// Fully transparent: the only premultiplied colour with alpha 0.
-    pub const TRANSPARENT: Self = Self::new(0.0, 0.0, 0.0, 0.0);
-
     /// A premultiplied colour from channels that are already multiplied by
     /// `a`.
     #[inline(always)]
@@ -270,24 +251,36 @@ impl Color<PremultipliedRgba> {
     /// colour.
     ///
     /// Returns `None` when alpha is not positive (zero, negative or NaN):
-    /// a fully transparent pixel has no colour to recover. Use
+    /// a fully transparent pixel has no colour to recover; also when a
+    /// channel is not finite or overflows in the division (an out-of-gamut
+    /// colour over a subnormal alpha). Any in-gamut colour (`r, g, b ≤ a`)
+    /// with positive alpha, however small, unpremultiplies:
+    ///
+    /// ```
+    /// use typed_math::{Color, LinearRgba, PremultipliedRgba};
+    /// let faint = Color::<PremultipliedRgba>::new(0.0, 1e-45, 0.0, 1e-45);
+    /// assert_eq!(faint.unpremultiply(), Some(Color::<LinearRgba>::new(0.0, 1.0, 0.0, 1e-45)));
+    /// ```
+    ///
+    /// Use
     /// [`unpremultiply_or_transparent`](Self::unpremultiply_or_transparent)
-    /// to map those to [`TRANSPARENT`](Color::<LinearRgba>::TRANSPARENT)
+    /// to map the refused cases to [`TRANSPARENT`](Color::TRANSPARENT)
     /// instead.
     #[inline]
     pub fn unpremultiply(self) -> Option<Color<LinearRgba>> {
         let a = self.a();
-        if a > 0.0 {
-            let inv = 1.0 / a;
-            Some(Color::<LinearRgba>::from_glam(
-                self.0 * glam::Vec4::new(inv, inv, inv, 1.0),
-            ))
-        } else {
-            None
+        let positive = a > 0.0;
+        if !positive {
+            return None;
         }
+        // Divide rather than multiply by `1 / a`: the reciprocal of a tiny
+        // alpha overflows, and `0 · ∞` is NaN.
+        let c = self.0 / glam::Vec4::new(a, a, a, 1.0);
+        c.is_finite().then(|| Color::<LinearRgba>::from_glam(c))
     }
-    /// As [`unpremultiply`](Self::unpremultiply), but a colour whose alpha
-    /// is not positive becomes transparent black `(0, 0, 0, 0)`.
+    /// As [`unpremultiply`](Self::unpremultiply), but a colour it refuses
+    /// (alpha not positive, or a channel that overflows) becomes transparent
+    /// black `(0, 0, 0, 0)`.
     ///
     /// ```
     /// use typed_math::{Color, LinearRgba, PremultipliedRgba};
@@ -324,11 +317,6 @@ impl Color<PremultipliedRgba> {
 }
 
 impl Color<Srgb> {
-    /// Black.
-    pub const BLACK: Self = Self::new(0.0, 0.0, 0.0);
-    /// White.
-    pub const WHITE: Self = Self::new(1.0, 1.0, 1.0);
-
     /// An sRGB-encoded colour from its encoded channels (nominally in
     /// [0, 1]).
     #[inline(always)]
@@ -361,13 +349,6 @@ impl Color<Srgb> {
 }
 
 impl Color<Srgba> {
-    /// Opaque black.
-    pub const BLACK: Self = Self::new(0.0, 0.0, 0.0, 1.0);
-    /// Opaque white.
-    pub const WHITE: Self = Self::new(1.0, 1.0, 1.0, 1.0);
-    /// Fully transparent (black, alpha 0).
-    pub const TRANSPARENT: Self = Self::new(0.0, 0.0, 0.0, 0.0);
-
     /// An sRGB-encoded colour from its encoded channels and straight
     /// (linear) alpha.
     #[inline(always)]
@@ -398,11 +379,6 @@ impl Color<Srgba> {
 }
 
 impl Color<Srgb8> {
-    /// Black.
-    pub const BLACK: Self = Self::new(0, 0, 0);
-    /// White.
-    pub const WHITE: Self = Self::new(255, 255, 255);
-
     /// A colour from its 8-bit sRGB codes.
     #[inline(always)]
     pub const fn new(r: u8, g: u8, b: u8) -> Self {
@@ -452,13 +428,6 @@ impl Color<Srgb8> {
 }
 
 impl Color<Srgba8> {
-    /// Opaque black.
-    pub const BLACK: Self = Self::new(0, 0, 0, 255);
-    /// Opaque white.
-    pub const WHITE: Self = Self::new(255, 255, 255, 255);
-    /// Fully transparent (all codes 0).
-    pub const TRANSPARENT: Self = Self::new(0, 0, 0, 0);
-
     /// A colour from its 8-bit sRGB codes and 8-bit linear alpha.
     #[inline(always)]
     pub const fn new(r: u8, g: u8, b: u8, a: u8) -> Self {

@@ -25,6 +25,12 @@ pub trait ColorSpace: sealed::Sealed + 'static {
     type Storage: Copy + PartialEq + bytemuck::Pod;
     /// Short name used by `Debug` output, e.g. `"LinearRgb"`.
     const NAME: &'static str;
+    /// Black (opaque where the space has alpha), as this space stores it.
+    #[doc(hidden)]
+    const BLACK_STORAGE: Self::Storage;
+    /// Reference white (opaque where the space has alpha).
+    #[doc(hidden)]
+    const WHITE_STORAGE: Self::Storage;
     #[doc(hidden)]
     fn fmt_channels(s: &Self::Storage, f: &mut fmt::Formatter<'_>) -> fmt::Result;
 }
@@ -103,8 +109,23 @@ impl<S: ColorSpace> SameColorSpace<S> for S {
     }
 }
 
+/// A colour space with an alpha channel (coverage): the spaces that have a
+/// [`Color::TRANSPARENT`](crate::Color::TRANSPARENT).
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` has no alpha channel",
+    label = "no alpha channel",
+    note = "the spaces with alpha are `LinearRgba`, `PremultipliedRgba`, `Srgba` and `Srgba8`; \
+            add one with `.with_alpha(a)`"
+)]
+pub trait AlphaColorSpace: ColorSpace {
+    /// Transparent black `(0, 0, 0, 0)`, as this space stores it.
+    #[doc(hidden)]
+    const TRANSPARENT_STORAGE: Self::Storage;
+}
+
 macro_rules! space {
-    ($(#[$meta:meta])* $name:ident, $storage:ty, |$s:ident, $f:ident| $fmt:expr) => {
+    ($(#[$meta:meta])* $name:ident, $storage:ty, black: $black:expr, white: $white:expr,
+     |$s:ident, $f:ident| $fmt:expr) => {
         $(#[$meta])*
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
         pub struct $name;
@@ -112,6 +133,8 @@ macro_rules! space {
         impl ColorSpace for $name {
             type Storage = $storage;
             const NAME: &'static str = stringify!($name);
+            const BLACK_STORAGE: $storage = $black;
+            const WHITE_STORAGE: $storage = $white;
             fn fmt_channels($s: &$storage, $f: &mut fmt::Formatter<'_>) -> fmt::Result {
                 $fmt
             }
@@ -160,7 +183,8 @@ space!(
     /// (1.0 = reference white; values above 1 are valid HDR light).
     ///
     /// Stored as [`glam::Vec3`]. The space for lighting and shading.
-    LinearRgb, glam::Vec3, |s, f| fmt::Debug::fmt(&s.to_array(), f)
+    LinearRgb, glam::Vec3, black: glam::Vec3::ZERO, white: glam::Vec3::ONE,
+    |s, f| fmt::Debug::fmt(&s.to_array(), f)
 );
 space!(
     /// Linear-light RGB with straight (unassociated) alpha, `f32` channels.
@@ -168,7 +192,8 @@ space!(
     /// Stored as [`glam::Vec4`]. Arithmetic treats the four channels
     /// independently; for compositing or filtering colours of varying alpha,
     /// [`premultiply`](crate::Color::premultiply) first.
-    LinearRgba, glam::Vec4, |s, f| fmt::Debug::fmt(&s.to_array(), f)
+    LinearRgba, glam::Vec4, black: glam::Vec4::W, white: glam::Vec4::ONE,
+    |s, f| fmt::Debug::fmt(&s.to_array(), f)
 );
 space!(
     /// Linear-light RGB with premultiplied (associated) alpha: the colour
@@ -178,7 +203,8 @@ space!(
     /// Stored as [`glam::Vec4`]. The space where blending, filtering and the
     /// Porter–Duff [`over`](crate::Color::over) operator are plain linear
     /// arithmetic.
-    PremultipliedRgba, glam::Vec4, |s, f| fmt::Debug::fmt(&s.to_array(), f)
+    PremultipliedRgba, glam::Vec4, black: glam::Vec4::W, white: glam::Vec4::ONE,
+    |s, f| fmt::Debug::fmt(&s.to_array(), f)
 );
 space!(
     /// sRGB-encoded RGB (IEC 61966-2-1 transfer function), `f32` channels in
@@ -187,21 +213,24 @@ space!(
     /// Stored as [`glam::Vec3`]. Encoded values are not proportional to light,
     /// so they do not add, scale or blend; convert with
     /// [`to_linear`](crate::Color::to_linear) first.
-    Srgb, glam::Vec3, |s, f| fmt::Debug::fmt(&s.to_array(), f)
+    Srgb, glam::Vec3, black: glam::Vec3::ZERO, white: glam::Vec3::ONE,
+    |s, f| fmt::Debug::fmt(&s.to_array(), f)
 );
 space!(
     /// sRGB-encoded RGB with straight alpha, `f32` channels. Alpha is
     /// coverage and is never gamma-encoded.
     ///
     /// Stored as [`glam::Vec4`].
-    Srgba, glam::Vec4, |s, f| fmt::Debug::fmt(&s.to_array(), f)
+    Srgba, glam::Vec4, black: glam::Vec4::W, white: glam::Vec4::ONE,
+    |s, f| fmt::Debug::fmt(&s.to_array(), f)
 );
 space!(
     /// sRGB-encoded RGB, 8 bits per channel: what an `*_SRGB` RGB8 texture or
     /// a 24-bit image stores.
     ///
     /// Stored as `[u8; 3]`.
-    Srgb8, [u8; 3], |s, f| fmt::Debug::fmt(s, f)
+    Srgb8, [u8; 3], black: [0, 0, 0], white: [255, 255, 255],
+    |s, f| fmt::Debug::fmt(s, f)
 );
 space!(
     /// sRGB-encoded RGB with straight alpha, 8 bits per channel: what an
@@ -210,7 +239,8 @@ space!(
     ///
     /// Stored as `[u8; 4]`, so a slice of pixels casts to and from bytes with
     /// [`bytemuck`].
-    Srgba8, [u8; 4], |s, f| fmt::Debug::fmt(s, f)
+    Srgba8, [u8; 4], black: [0, 0, 0, 255], white: [255, 255, 255, 255],
+    |s, f| fmt::Debug::fmt(s, f)
 );
 space!(
     /// Hue, saturation, lightness over **sRGB-encoded** RGB (the CSS
@@ -222,7 +252,8 @@ space!(
     /// [`hue`](crate::Color::hue). HSL is a picking and editing model: it
     /// does not add or blend; convert with
     /// [`to_linear`](crate::Color::to_linear) first.
-    Hsl, glam::Vec3, |s, f| {
+    Hsl, glam::Vec3, black: glam::Vec3::ZERO, white: glam::Vec3::Z,
+    |s, f| {
         struct Hue(f32);
         impl fmt::Debug for Hue {
             fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -241,3 +272,16 @@ space!(
 linear_space!(LinearRgb, glam::Vec3);
 linear_space!(LinearRgba, glam::Vec4);
 linear_space!(PremultipliedRgba, glam::Vec4);
+
+impl AlphaColorSpace for LinearRgba {
+    const TRANSPARENT_STORAGE: glam::Vec4 = glam::Vec4::ZERO;
+}
+impl AlphaColorSpace for PremultipliedRgba {
+    const TRANSPARENT_STORAGE: glam::Vec4 = glam::Vec4::ZERO;
+}
+impl AlphaColorSpace for Srgba {
+    const TRANSPARENT_STORAGE: glam::Vec4 = glam::Vec4::ZERO;
+}
+impl AlphaColorSpace for Srgba8 {
+    const TRANSPARENT_STORAGE: [u8; 4] = [0; 4];
+}
