@@ -12,9 +12,17 @@ use std::fmt::Write as _;
 
 use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Normal3, NormalMatrix, Point2, Point3, Vec3};
 
+/// Re-exported for [`wgsl_struct!`](crate::wgsl_struct): the field types a
+/// shared struct may hold.
+pub use typed_math::GpuField;
+
 /// A Rust type with a known WGSL spelling and an identical memory layout
 /// when placed at a correctly aligned offset.
-pub trait WgslType: bytemuck::Pod {
+///
+/// Plain bits ([`GpuField`]), not necessarily `Pod`: typed-math's tagged
+/// values are deliberately not `Pod`, so that `bytemuck::cast` cannot retag
+/// them.
+pub trait WgslType: GpuField {
     /// The vertex attribute format of this type, if it can be one.
     const VERTEX_FORMAT: Option<VertexFormat> = None;
     /// The WGSL type, e.g. `vec4<f32>`.
@@ -75,7 +83,7 @@ impl<S: 'static, D: 'static> WgslType for Mat4<S, D> {
 }
 impl<T: WgslType, const N: usize> WgslType for [T; N]
 where
-    [T; N]: bytemuck::Pod,
+    [T; N]: GpuField,
 {
     fn wgsl_type() -> String {
         format!("array<{}, {N}>", T::wgsl_type())
@@ -93,8 +101,12 @@ pub struct GpuNormalMatrix<S, D> {
 // SAFETY: `#[repr(C)]` of `[[f32; 4]; 3]` (Pod, no padding) and a zero-sized
 // PhantomData; every bit pattern is a valid value.
 unsafe impl<S: 'static, D: 'static> bytemuck::Zeroable for GpuNormalMatrix<S, D> {}
-// SAFETY: as above; `PhantomData<fn() -> (S, D)>` is `Copy + 'static`.
-unsafe impl<S: 'static, D: 'static> bytemuck::Pod for GpuNormalMatrix<S, D> {}
+// SAFETY: as above: no padding, no uninitialized bytes, no interior
+// mutability; `PhantomData<fn() -> (S, D)>` is `Copy + 'static`. Not `Pod`,
+// like typed-math's matrices, so that no cast swaps its frames.
+unsafe impl<S: 'static, D: 'static> bytemuck::NoUninit for GpuNormalMatrix<S, D> {}
+// SAFETY: as above, and every bit pattern is a valid value.
+unsafe impl<S: 'static, D: 'static> GpuField for GpuNormalMatrix<S, D> {}
 
 impl<S, D> Clone for GpuNormalMatrix<S, D> {
     fn clone(&self) -> Self {
@@ -177,7 +189,20 @@ pub trait WgslStruct: WgslType {
 
 /// Declares a uniform struct shared with WGSL: a `#[repr(C)]`, `Pod` Rust
 /// struct plus its [`WgslStruct`] declaration. Padding must be explicit
-/// (`Pod` refuses implicit padding); the naga layout test checks the rest.
+/// (the macro refuses implicit padding at compile time); the naga layout
+/// test checks the rest.
+///
+/// The struct is declared `Pod` by hand, because typed-math's tagged values
+/// are only [`GpuField`] (plain bits, but not `Pod`, so that bytemuck cannot
+/// retag them). The macro checks at compile time that every field is a
+/// `GpuField` and that the fields fill the struct without padding.
+///
+/// ```compile_fail
+/// shaders::wgsl_struct! {
+///     /// Implicit padding after `a`: refused.
+///     pub struct Padded { pub a: f32, pub b: glam::Vec4 }
+/// }
+/// ```
 #[macro_export]
 macro_rules! wgsl_struct {
     ($($item:tt)*) => {
@@ -234,8 +259,27 @@ macro_rules! __wgsl_struct {
     }) => {
         $(#[$meta])*
         #[repr(C)]
-        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+        #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Zeroable)]
         pub struct $name { $($(#[$fmeta])* pub $field: $ty),* }
+
+        // Every field is plain bits...
+        const _: fn() = || {
+            fn gpu_field<T: $crate::layout::GpuField>() {}
+            $(gpu_field::<$ty>();)*
+        };
+        const _: () = {
+            // ...and the fields fill the struct: no padding.
+            assert!(
+                core::mem::size_of::<$name>() == 0 $(+ core::mem::size_of::<$ty>())*,
+                concat!("`", stringify!($name), "` has implicit padding: add explicit `_pad` fields")
+            );
+        };
+        // SAFETY: `#[repr(C)]`, every field is `GpuField` (checked above:
+        // `Copy + 'static`, no padding, every bit pattern valid, no interior
+        // mutability), and the field sizes add up to the struct's size
+        // (asserted above), so the struct has no padding either: all of
+        // `Pod`'s requirements hold.
+        unsafe impl bytemuck::Pod for $name {}
 
         impl $crate::layout::WgslType for $name {
             fn wgsl_type() -> String {

@@ -254,7 +254,7 @@ impl Fixtures {
     }
 
     fn typed_mats(&self) -> &[Mat4<Model, Model>] {
-        bytemuck::cast_slice(&self.mats)
+        Mat4::slice_from_glam(&self.mats)
     }
 
     fn typed_motions(&self) -> Vec<Rigid<Model, Model>> {

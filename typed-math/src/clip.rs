@@ -10,9 +10,15 @@ use crate::{Linear, Ndc, Point3};
 /// Clip coordinates interpolate linearly (that is what clipping does), so
 /// `ClipPoint` is [`Linear`](crate::Linear).
 #[repr(transparent)]
-#[derive(Clone, Copy, PartialEq, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+#[derive(Clone, Copy, PartialEq, Debug, Default, bytemuck::Zeroable, bytemuck::NoUninit)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ClipPoint(glam::Vec4);
+
+// SAFETY: `#[repr(transparent)]` over `glam::Vec4`, its only field.
+unsafe impl bytemuck::TransparentWrapper<glam::Vec4> for ClipPoint {}
+// SAFETY: every bit pattern of `glam::Vec4` is a valid `ClipPoint`, with no
+// padding.
+unsafe impl crate::GpuField for ClipPoint {}
 
 const _: () = assert!(
     core::mem::size_of::<ClipPoint>() == core::mem::size_of::<glam::Vec4>()

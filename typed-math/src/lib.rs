@@ -23,7 +23,10 @@
 //! ```
 //!
 //! Existing glam code adopts the types gradually: every type has
-//! `from_glam`/`to_glam`, and slices cast both ways without copying.
+//! `from_glam`/`to_glam`, and slices convert both ways without copying
+//! (`slice_from_glam`/`slice_to_glam`, or bytemuck's `TransparentWrapper`).
+//! Tagged values are not `bytemuck::Pod`, so no `bytemuck::cast` changes a
+//! frame or a colour space; see [`GpuField`] for GPU structs.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
@@ -40,6 +43,7 @@ mod color;
 mod dir;
 mod dot;
 mod frame;
+mod gpu;
 mod inverse;
 mod mat3;
 mod mat4;
@@ -73,6 +77,7 @@ pub use color::{
 pub use dir::Dir3;
 pub use dot::{DotOperand, TangentOperand};
 pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
+pub use gpu::GpuField;
 pub use mat3::Mat3;
 pub use mat4::Mat4;
 pub use normal::Normal3;

@@ -190,9 +190,14 @@ impl<F: Frame> core::fmt::Debug for Polar<F> {
 // SAFETY: `#[repr(C)]` over two `f32`-sized `Zeroable` fields (`f32`,
 // `Angle`) and a zero-sized `PhantomData`: all-zero bits are valid.
 unsafe impl<F: 'static> bytemuck::Zeroable for Polar<F> {}
-// SAFETY: as above; both fields are `Pod` with the same size and alignment,
-// so there is no padding, and `PhantomData<fn() -> F>` is `Copy + 'static`
-// whenever `F: 'static`.
-unsafe impl<F: 'static> bytemuck::Pod for Polar<F> {}
+// SAFETY: `#[repr(C)]` over two `f32`-sized fields (`f32` and the
+// `#[repr(transparent)]` `Angle`) of equal alignment, so no padding and no
+// uninitialized bytes, no interior mutability, and a zero-sized
+// `PhantomData<fn() -> F>` that is `Copy + 'static` whenever `F: 'static`:
+// the value may be viewed as bytes (radians for the angles).
+unsafe impl<F: 'static> bytemuck::NoUninit for Polar<F> {}
+// Deliberately not `Pod`: `Angle` is not `Pod` (a bare number has no
+// unit), so neither is a struct holding one; `bytemuck::cast` from
+// `[f32; N]` would read the number as radians.
 
 const _: () = assert!(core::mem::size_of::<Polar<crate::World>>() == 8);

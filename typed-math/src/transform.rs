@@ -77,9 +77,17 @@ macro_rules! impl_tagged_matrix {
         // SAFETY: `$ty<S, D>` is `#[repr(transparent)]` over `$glam`, which
         // is `Zeroable`; the only other field is a zero-sized `PhantomData`.
         unsafe impl<S: 'static, D: 'static> bytemuck::Zeroable for $ty<S, D> {}
-        // SAFETY: as above, and `$glam` is `Pod`; `PhantomData<fn() -> (S, D)>`
-        // is `Copy` and `'static` whenever `S` and `D` are.
-        unsafe impl<S: 'static, D: 'static> bytemuck::Pod for $ty<S, D> {}
+        // SAFETY: `#[repr(transparent)]` over `$glam`, which is `Pod` (no
+        // padding, no uninitialized bytes, no interior mutability);
+        // `PhantomData<fn() -> (S, D)>` is zero-sized, `Copy` and `'static`
+        // whenever `S` and `D` are.
+        unsafe impl<S: 'static, D: 'static> bytemuck::NoUninit for $ty<S, D> {}
+        // SAFETY: `#[repr(transparent)]` over `$glam`, its only
+        // non-zero-sized field.
+        unsafe impl<S, D> bytemuck::TransparentWrapper<$glam> for $ty<S, D> {}
+        // SAFETY: every bit pattern of `$glam` is a valid `$ty<S, D>` (the
+        // wrapper adds no invariant) and there is no padding.
+        unsafe impl<S: 'static, D: 'static> $crate::GpuField for $ty<S, D> {}
         const _: () = {
             assert!(
                 core::mem::size_of::<$ty<$crate::Model, $crate::World>>()
@@ -103,6 +111,18 @@ macro_rules! impl_tagged_matrix {
             #[inline(always)]
             pub const fn to_glam(self) -> $glam {
                 self.0
+            }
+            /// Views a slice of glam matrices as maps from `S` to `D`,
+            /// zero-copy.
+            #[inline]
+            pub fn slice_from_glam(values: &[$glam]) -> &[Self] {
+                <Self as bytemuck::TransparentWrapper<$glam>>::wrap_slice(values)
+            }
+            /// Views a slice of tagged matrices as plain glam matrices,
+            /// zero-copy.
+            #[inline]
+            pub fn slice_to_glam(values: &[Self]) -> &[$glam] {
+                <Self as bytemuck::TransparentWrapper<$glam>>::peel_slice(values)
             }
             /// Reinterprets the matrix as mapping `S2` to `D2`, unchanged.
             #[inline(always)]

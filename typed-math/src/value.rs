@@ -1,5 +1,6 @@
 //! The one place that implements what every frame-tagged value type shares:
-//! `Copy`, equality, `Debug` with the short type name, `Pod`, the glam escape
+//! `Copy`, equality, `Debug` with the short type name, the byte-level traits
+//! (see [`GpuField`](crate::GpuField) for why not `Pod`), the glam escape
 //! hatches, zero-copy slice casts, retagging, and the optional mint/serde
 //! conversions.
 
@@ -29,10 +30,17 @@ macro_rules! impl_tagged_value {
         // SAFETY: `$ty<F>` is `#[repr(transparent)]` over `$glam`, which is
         // `Zeroable`; the only other field is a zero-sized `PhantomData`.
         unsafe impl<F: 'static> bytemuck::Zeroable for $ty<F> {}
-        // SAFETY: as above, and `$glam` is `Pod` (no padding, every bit
-        // pattern valid); `PhantomData<fn() -> F>` is `Copy` and `'static`
+        // SAFETY: `#[repr(transparent)]` over `$glam`, which is `Pod` (no
+        // padding, no uninitialized bytes, no interior mutability);
+        // `PhantomData<fn() -> F>` is zero-sized, `Copy` and `'static`
         // whenever `F: 'static`.
-        unsafe impl<F: 'static> bytemuck::Pod for $ty<F> {}
+        unsafe impl<F: 'static> bytemuck::NoUninit for $ty<F> {}
+        // SAFETY: `#[repr(transparent)]` over `$glam`, with `$glam` as the
+        // only non-zero-sized field.
+        unsafe impl<F> bytemuck::TransparentWrapper<$glam> for $ty<F> {}
+        // SAFETY: every bit pattern of `$glam` is a valid `$ty<F>` (the
+        // wrapper adds no invariant) and there is no padding.
+        unsafe impl<F: 'static> $crate::GpuField for $ty<F> {}
 
         const _: () = {
             assert!(core::mem::size_of::<$ty<$crate::World>>() == core::mem::size_of::<$glam>());
@@ -69,32 +77,37 @@ macro_rules! impl_tagged_value {
             }
         }
 
-        impl<F: 'static> $ty<F> {
+        impl<F> $ty<F> {
             /// Views a slice of glam values as values in frame `F`, zero-copy.
             #[inline]
             pub fn slice_from_glam(values: &[$glam]) -> &[Self] {
-                bytemuck::cast_slice(values)
+                <Self as bytemuck::TransparentWrapper<$glam>>::wrap_slice(values)
             }
             /// Views a mutable slice of glam values as values in frame `F`.
             #[inline]
             pub fn slice_from_glam_mut(values: &mut [$glam]) -> &mut [Self] {
-                bytemuck::cast_slice_mut(values)
+                <Self as bytemuck::TransparentWrapper<$glam>>::wrap_slice_mut(values)
             }
             /// Views a slice of tagged values as plain glam values, zero-copy.
             #[inline]
             pub fn slice_to_glam(values: &[Self]) -> &[$glam] {
-                bytemuck::cast_slice(values)
+                <Self as bytemuck::TransparentWrapper<$glam>>::peel_slice(values)
             }
             /// Views a mutable slice of tagged values as plain glam values.
             #[inline]
             pub fn slice_to_glam_mut(values: &mut [Self]) -> &mut [$glam] {
-                bytemuck::cast_slice_mut(values)
+                <Self as bytemuck::TransparentWrapper<$glam>>::peel_slice_mut(values)
             }
         }
 
+        /// A mint value read as being in frame `F`, like
+        /// [`from_glam`](Self::from_glam). A named constructor rather than
+        /// `From`, so that a round trip through mint never retags silently.
         #[cfg(feature = "mint")]
-        impl<F> From<$mint> for $ty<F> {
-            fn from(v: $mint) -> Self {
+        impl<F> $ty<F> {
+            /// Wraps a mint value, asserting that it is in frame `F`.
+            #[inline]
+            pub fn from_mint(v: $mint) -> Self {
                 Self::from_glam(v.into())
             }
         }

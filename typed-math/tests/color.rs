@@ -397,9 +397,12 @@ fn layout_and_casts() {
     assert_eq!(align_of::<Color<Srgba8>>(), 1);
     assert_eq!(align_of::<Color<LinearRgba>>(), align_of::<glam::Vec4>());
 
-    // A framebuffer of bytes is a slice of pixels, zero-copy.
+    // A framebuffer of bytes is a slice of pixels, zero-copy: bytes to
+    // storage with bytemuck, storage to colours in the one space named here
+    // (colours are not `Pod`, so no cast picks a space by itself).
     let mut bytes = [0u8, 0, 0, 0, 255, 128, 0, 255];
-    let pixels: &mut [Color<Srgba8>] = bytemuck::cast_slice_mut(&mut bytes);
+    let storage: &mut [[u8; 4]] = bytemuck::cast_slice_mut(&mut bytes);
+    let pixels = Color::<Srgba8>::slice_from_storage_mut(storage);
     assert_eq!(pixels[1], srgba8(255, 128, 0, 255));
     pixels[0] = Color::<Srgba8>::WHITE;
     assert_eq!(bytes, [255, 255, 255, 255, 255, 128, 0, 255]);

@@ -10,4 +10,6 @@ fn ui() {
     let t = trybuild::TestCases::new();
     t.compile_fail("tests/ui/*.rs");
     t.pass("tests/ui_pass/*.rs");
+    #[cfg(feature = "mint")]
+    t.compile_fail("tests/ui_mint/*.rs");
 }

@@ -29,7 +29,9 @@ pub use space::{
 pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 
 /// A colour in the colour space `S`, stored exactly as `S::Storage`
-/// (`#[repr(transparent)]`, [`bytemuck::Pod`]).
+/// (`#[repr(transparent)]`; [`bytemuck::TransparentWrapper`] of the
+/// storage and [`GpuField`](crate::GpuField), deliberately not
+/// [`bytemuck::Pod`], so that no cast reinterprets one space as another).
 ///
 /// ```
 /// use typed_math::{lerp, Color, LinearRgb, Srgb8};
@@ -93,9 +95,16 @@ impl<S: ColorSpace> fmt::Debug for Color<S> {
 // the size, alignment, absence of padding and valid bit patterns of
 // `S::Storage` (also asserted at compile time for every space).
 unsafe impl<S: ColorSpace> bytemuck::Zeroable for Color<S> {}
-// SAFETY: as above; `Color<S>` is `Copy`, and `'static` because `S: 'static`
-// (a `ColorSpace` bound) and `S::Storage: 'static` (implied by `Pod`).
-unsafe impl<S: ColorSpace> bytemuck::Pod for Color<S> {}
+// SAFETY: as above, `S::Storage` is `Pod`: no padding, no uninitialized
+// bytes, no interior mutability; `Color<S>` is `Copy`, and `'static` because
+// `S: 'static` (a `ColorSpace` bound) and `S::Storage: 'static` (`Pod`).
+unsafe impl<S: ColorSpace> bytemuck::NoUninit for Color<S> {}
+// SAFETY: `#[repr(transparent)]` over `S::Storage`, its only
+// non-zero-sized field.
+unsafe impl<S: ColorSpace> bytemuck::TransparentWrapper<S::Storage> for Color<S> {}
+// SAFETY: every bit pattern of `S::Storage` is a valid colour of space `S`
+// (the wrapper adds no invariant) and there is no padding.
+unsafe impl<S: ColorSpace> crate::GpuField for Color<S> {}
 
 impl<S: ColorSpace> Color<S> {
     /// Wraps a raw storage value, asserting that it is in space `S`.
@@ -112,22 +121,22 @@ impl<S: ColorSpace> Color<S> {
     /// colours in space `S`, zero-copy.
     #[inline]
     pub fn slice_from_storage(values: &[S::Storage]) -> &[Self] {
-        bytemuck::cast_slice(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::wrap_slice(values)
     }
     /// Views a mutable slice of raw storage values as colours in space `S`.
     #[inline]
     pub fn slice_from_storage_mut(values: &mut [S::Storage]) -> &mut [Self] {
-        bytemuck::cast_slice_mut(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::wrap_slice_mut(values)
     }
     /// Views a slice of colours as their raw storage values, zero-copy.
     #[inline]
     pub fn slice_to_storage(values: &[Self]) -> &[S::Storage] {
-        bytemuck::cast_slice(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::peel_slice(values)
     }
     /// Views a mutable slice of colours as their raw storage values.
     #[inline]
     pub fn slice_to_storage_mut(values: &mut [Self]) -> &mut [S::Storage] {
-        bytemuck::cast_slice_mut(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::peel_slice_mut(values)
     }
 }
 
