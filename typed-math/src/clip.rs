@@ -1,53 +1,103 @@
 //! Homogeneous clip-space points: the only output of a projection.
 
-use crate::{Linear, Ndc, Point3};
+use core::marker::PhantomData;
 
-/// A point in homogeneous clip space (x, y in [-w, w], z in [0, w] when
-/// visible). Produced only by applying a projection (`Mat4<_, Clip>`) to a
-/// point; reaching [`Ndc`] takes an explicit
-/// [`perspective_divide`](ClipPoint::perspective_divide).
+use crate::{Linear, NdcOf, Point3, View};
+
+/// A point in the homogeneous clip space of the camera whose view frame is
+/// `V` (x, y in [-w, w], z in [0, w] when visible). Produced only by
+/// applying a projection (`Mat4<_, ClipOf<V>>`) to a point; reaching
+/// [`NdcOf<V>`] takes an explicit
+/// [`perspective_divide`](ClipPointOf::perspective_divide).
 ///
 /// Clip coordinates interpolate linearly (that is what clipping does), so
-/// `ClipPoint` is [`Linear`](crate::Linear).
+/// `ClipPointOf` is [`Linear`](crate::Linear) — within one camera: clip
+/// points of two cameras do not mix.
 #[repr(transparent)]
-#[derive(Clone, Copy, PartialEq, Debug, Default, bytemuck::Zeroable, bytemuck::NoUninit)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct ClipPoint(glam::Vec4);
+pub struct ClipPointOf<V>(glam::Vec4, PhantomData<fn() -> V>);
 
-// SAFETY: `#[repr(transparent)]` over `glam::Vec4`, its only field.
-unsafe impl bytemuck::TransparentWrapper<glam::Vec4> for ClipPoint {}
-// SAFETY: every bit pattern of `glam::Vec4` is a valid `ClipPoint`, with no
-// padding.
-unsafe impl crate::GpuField for ClipPoint {}
+/// A clip-space point of the default camera ([`View`]).
+pub type ClipPoint = ClipPointOf<View>;
 
 const _: () = assert!(
     core::mem::size_of::<ClipPoint>() == core::mem::size_of::<glam::Vec4>()
         && core::mem::align_of::<ClipPoint>() == core::mem::align_of::<glam::Vec4>()
 );
 
-impl core::ops::Add for ClipPoint {
+impl<V> Clone for ClipPointOf<V> {
+    #[inline(always)]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<V> Copy for ClipPointOf<V> {}
+impl<V> PartialEq for ClipPointOf<V> {
+    #[inline]
+    fn eq(&self, other: &Self) -> bool {
+        self.0 == other.0
+    }
+}
+impl<V> Default for ClipPointOf<V> {
+    fn default() -> Self {
+        Self(glam::Vec4::ZERO, PhantomData)
+    }
+}
+impl<V> core::fmt::Debug for ClipPointOf<V> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_tuple("ClipPoint").field(&self.0).finish()
+    }
+}
+
+// SAFETY: `#[repr(transparent)]` over `glam::Vec4` (`Zeroable`); the other
+// field is a zero-sized `PhantomData`.
+unsafe impl<V: 'static> bytemuck::Zeroable for ClipPointOf<V> {}
+// SAFETY: `#[repr(transparent)]` over `glam::Vec4`, which is `Pod`; the
+// `PhantomData<fn() -> V>` is zero-sized, `Copy` and `'static` for
+// `V: 'static`.
+unsafe impl<V: 'static> bytemuck::NoUninit for ClipPointOf<V> {}
+// SAFETY: `#[repr(transparent)]` over `glam::Vec4`, its only
+// non-zero-sized field.
+unsafe impl<V> bytemuck::TransparentWrapper<glam::Vec4> for ClipPointOf<V> {}
+// SAFETY: every bit pattern of `glam::Vec4` is a valid `ClipPointOf<V>`, with
+// no padding.
+unsafe impl<V: 'static> crate::GpuField for ClipPointOf<V> {}
+
+#[cfg(feature = "serde")]
+impl<V> serde::Serialize for ClipPointOf<V> {
+    fn serialize<Ser: serde::Serializer>(&self, s: Ser) -> Result<Ser::Ok, Ser::Error> {
+        self.0.serialize(s)
+    }
+}
+#[cfg(feature = "serde")]
+impl<'de, V> serde::Deserialize<'de> for ClipPointOf<V> {
+    fn deserialize<De: serde::Deserializer<'de>>(d: De) -> Result<Self, De::Error> {
+        glam::Vec4::deserialize(d).map(Self::from_glam)
+    }
+}
+
+impl<V> core::ops::Add for ClipPointOf<V> {
     type Output = Self;
     #[inline(always)]
     fn add(self, rhs: Self) -> Self {
-        Self(self.0 + rhs.0)
+        Self::from_glam(self.0 + rhs.0)
     }
 }
-impl core::ops::Sub for ClipPoint {
+impl<V> core::ops::Sub for ClipPointOf<V> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, rhs: Self) -> Self {
-        Self(self.0 - rhs.0)
+        Self::from_glam(self.0 - rhs.0)
     }
 }
-impl core::ops::Mul<f32> for ClipPoint {
+impl<V> core::ops::Mul<f32> for ClipPointOf<V> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, rhs: f32) -> Self {
-        Self(self.0 * rhs)
+        Self::from_glam(self.0 * rhs)
     }
 }
-impl Linear for ClipPoint {
-    const ZERO: Self = Self(glam::Vec4::ZERO);
+impl<V> Linear for ClipPointOf<V> {
+    const ZERO: Self = Self(glam::Vec4::ZERO, PhantomData);
     #[inline(always)]
     fn add(self, other: Self) -> Self {
         self + other
@@ -58,16 +108,16 @@ impl Linear for ClipPoint {
     }
 }
 
-impl ClipPoint {
+impl<V> ClipPointOf<V> {
     /// A clip-space point from its homogeneous coordinates.
     #[inline(always)]
     pub const fn new(x: f32, y: f32, z: f32, w: f32) -> Self {
-        Self(glam::Vec4::new(x, y, z, w))
+        Self::from_glam(glam::Vec4::new(x, y, z, w))
     }
     /// Wraps a plain glam `Vec4` as clip coordinates.
     #[inline(always)]
     pub const fn from_glam(v: glam::Vec4) -> Self {
-        Self(v)
+        Self(v, PhantomData)
     }
     /// The homogeneous coordinates as a glam `Vec4`.
     #[inline(always)]
@@ -119,9 +169,9 @@ impl ClipPoint {
     /// assert_eq!(ClipPoint::new(1.0, 1.0, 1.0, -1.0).perspective_divide(), None);
     /// ```
     #[inline]
-    pub fn perspective_divide(self) -> Option<Point3<Ndc>> {
+    pub fn perspective_divide(self) -> Option<Point3<NdcOf<V>>> {
         let p = self.0.truncate() / self.0.w;
         (self.0.w > 0.0 && p.is_finite()).then(|| Point3::from_glam(p))
     }
 }
-crate::impl_affine_for_linear!(ClipPoint);
+crate::impl_affine_for_linear!(ClipPointOf<V>, [V]);

@@ -58,19 +58,41 @@ frame! {
     /// The shared space of a scene.
     pub struct World;
     /// Camera space: right-handed, +x right, +y up, looking down -z.
+    ///
+    /// The view frame of the default camera. Another camera (a light's
+    /// shadow view, a second viewport) declares its own view frame with
+    /// [`frame!`](crate::frame) and gets its own clip space
+    /// [`ClipOf<V>`] and NDC [`NdcOf<V>`], so two cameras' values never mix.
     pub struct View;
-    /// Normalized device coordinates after the perspective divide:
-    /// x, y in [-1, 1] (+y up), depth in [0, 1].
-    pub struct Ndc;
     /// Framebuffer space: pixels, origin top-left, +y down, z = depth.
     pub struct Screen;
 }
 
-/// Homogeneous clip space (x, y in [-w, w], z in [0, w]); values here are
-/// [`ClipPoint`](crate::ClipPoint)s, never `Point3<Clip>`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Clip;
+/// Homogeneous clip space of the camera whose view frame is `V` (x, y in
+/// [-w, w], z in [0, w]); values here are [`ClipPointOf<V>`](crate::ClipPointOf)s,
+/// never points. A projection `Mat4<V, ClipOf<V>>` comes from
+/// [`Mat4::camera_perspective`](crate::Mat4::camera_perspective) or
+/// [`Mat4::camera_orthographic`](crate::Mat4::camera_orthographic).
+///
+/// Never instantiated: a type-level tag only.
+pub struct ClipOf<V>(core::marker::PhantomData<fn() -> V>);
 
-impl Frame for Clip {
+/// Normalized device coordinates of the camera whose view frame is `V`,
+/// after the perspective divide: x, y in [-1, 1] (+y up), depth in [0, 1].
+///
+/// Never instantiated: a type-level tag only.
+pub struct NdcOf<V>(core::marker::PhantomData<fn() -> V>);
+
+/// Clip space of the default camera ([`View`]).
+pub type Clip = ClipOf<View>;
+
+/// Normalized device coordinates of the default camera ([`View`]).
+pub type Ndc = NdcOf<View>;
+
+impl<V: Frame> Frame for ClipOf<V> {
     const NAME: &'static str = "Clip";
 }
+impl<V: Frame> Frame for NdcOf<V> {
+    const NAME: &'static str = "Ndc";
+}
+impl<V: Frame> AffineFrame for NdcOf<V> {}

@@ -68,7 +68,7 @@ pub use affine::{
     AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, centroid, lerp,
 };
 pub use angle::{Angle, degs, rads, turns};
-pub use clip::ClipPoint;
+pub use clip::{ClipPoint, ClipPointOf};
 pub use color::{
     AlphaColorSpace, Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb,
     LinearRgba, PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb,
@@ -76,7 +76,7 @@ pub use color::{
 };
 pub use dir::Dir3;
 pub use dot::{DotOperand, TangentOperand};
-pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
+pub use frame::{AffineFrame, Clip, ClipOf, Frame, Model, Ndc, NdcOf, Screen, View, World};
 pub use gpu::GpuField;
 pub use mat3::Mat3;
 pub use mat4::Mat4;
@@ -104,10 +104,10 @@ pub use glam;
 pub mod prelude {
     pub use crate::{Aabb, Culling, Curve, Hit, Plane, Ray, Sphere, Triangle};
     pub use crate::{
-        Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
-        Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
-        Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, centroid, degs, lerp,
-        rads, turns,
+        Affine, AffineFrame, Angle, Clip, ClipOf, ClipPoint, ClipPointOf, Dir3, EulerOrder, Frame,
+        Linear, Mat3, Mat4, Model, Ndc, NdcOf, Normal3, NormalMatrix, Orientation, Point2, Point3,
+        Polar, Rigid, Rotation, Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric,
+        centroid, degs, lerp, rads, turns,
     };
     pub use crate::{
         Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,

@@ -4,8 +4,8 @@ use core::marker::PhantomData;
 
 use crate::transform::impl_tagged_matrix;
 use crate::{
-    AffineFrame, Angle, Clip, ClipPoint, Dir3, Mat3, Ndc, NormalMatrix, Point3, Screen, Transform,
-    Vec3, View,
+    AffineFrame, Angle, Clip, ClipOf, ClipPointOf, Dir3, Mat3, Ndc, NdcOf, NormalMatrix, Point3,
+    Screen, Transform, Vec3, View,
 };
 
 /// A transform from frame `S` to frame `D`, stored as a column-major 4×4
@@ -175,10 +175,12 @@ impl<S, D> Mat4<S, D> {
 /// [`Mat4::look_at`] accepts.
 const LOOK_AT_MIN_SIN: f32 = 1e-6;
 
-impl<S> Mat4<S, View> {
-    /// The view transform of a camera at `eye` looking at `target`, with
-    /// `up` roughly up (right-handed: the camera looks down -z of
-    /// [`View`]). `None` if `eye == target`, `up` is parallel to the view
+impl<S, V: AffineFrame> Mat4<S, V> {
+    /// The view transform of a camera whose view frame is `V` (any frame
+    /// declared with [`frame!`](crate::frame), e.g. a light's `LightView`):
+    /// at `eye`, looking at `target`, with `up` roughly up (right-handed:
+    /// the camera looks down -z of `V`). [`look_at`](Mat4::look_at) is this
+    /// for the default camera's [`View`]. `None` if `eye == target`, `up` is parallel to the view
     /// direction (the sine of the angle between them below 10⁻⁶), or any
     /// input is not finite.
     ///
@@ -186,14 +188,15 @@ impl<S> Mat4<S, View> {
     /// vector of any non-zero length.
     ///
     /// ```
-    /// use typed_math::{Mat4, Point3, Vec3, World};
-    /// let eye = Point3::<World>::new(2e19, 0.0, 0.0);
-    /// let view = Mat4::look_at(eye, Point3::ORIGIN, Vec3::new(0.0, 1e30, 0.0)).unwrap();
-    /// assert_eq!(view * eye, Point3::ORIGIN);
-    /// assert!(Mat4::look_at(eye, Point3::ORIGIN, Vec3::X).is_none());
+    /// use typed_math::{frame, Mat4, Point3, Vec3, World};
+    /// frame!(pub struct LightView;);
+    /// let light = Point3::<World>::new(0.0, 10.0, 0.0);
+    /// let light_view: Mat4<World, LightView> =
+    ///     Mat4::camera_look_at(light, Point3::ORIGIN, Vec3::Z).unwrap();
+    /// assert!((light_view * Point3::ORIGIN).abs_diff_eq(Point3::new(0.0, 0.0, -10.0), 1e-5));
     /// ```
     #[inline]
-    pub fn look_at(eye: Point3<S>, target: Point3<S>, up: Vec3<S>) -> Option<Self> {
+    pub fn camera_look_at(eye: Point3<S>, target: Point3<S>, up: Vec3<S>) -> Option<Self> {
         if !(eye.is_finite() && target.is_finite()) {
             return None;
         }
@@ -220,8 +223,32 @@ impl<S> Mat4<S, View> {
     }
 }
 
-impl Mat4<View, Clip> {
-    /// Right-handed perspective projection with depth in [0, 1]
+impl<S> Mat4<S, View> {
+    /// The view transform of the default camera at `eye` looking at
+    /// `target`, with `up` roughly up (right-handed: the camera looks down
+    /// -z of [`View`]). `None` if `eye == target`, `up` is (nearly)
+    /// parallel to the view direction, or any input is not finite; see
+    /// [`camera_look_at`](Mat4::camera_look_at) for other cameras.
+    ///
+    /// Works at any finite scale: an eye far from the origin or an `up`
+    /// vector of any non-zero length.
+    ///
+    /// ```
+    /// use typed_math::{Mat4, Point3, Vec3, World};
+    /// let eye = Point3::<World>::new(2e19, 0.0, 0.0);
+    /// let view = Mat4::look_at(eye, Point3::ORIGIN, Vec3::new(0.0, 1e30, 0.0)).unwrap();
+    /// assert_eq!(view * eye, Point3::ORIGIN);
+    /// assert!(Mat4::look_at(eye, Point3::ORIGIN, Vec3::X).is_none());
+    /// ```
+    #[inline]
+    pub fn look_at(eye: Point3<S>, target: Point3<S>, up: Vec3<S>) -> Option<Self> {
+        Self::camera_look_at(eye, target, up)
+    }
+}
+
+impl<V: AffineFrame> Mat4<V, ClipOf<V>> {
+    /// Right-handed perspective projection of the camera whose view frame is
+    /// `V`, into that camera's own clip space, with depth in [0, 1]
     /// (near → 0, far → 1). `None` unless `0 < fov_y < 180°`,
     /// `aspect > 0` and `0 < near < far`, all finite, and the matrix they
     /// give is finite and invertible in `f32` (a field of view or an aspect
@@ -235,7 +262,7 @@ impl Mat4<View, Clip> {
     /// assert!(Mat4::perspective(degs(60.0), 1e-39, 0.1, 100.0).is_none());
     /// ```
     #[inline]
-    pub fn perspective(fov_y: Angle, aspect: f32, near: f32, far: f32) -> Option<Self> {
+    pub fn camera_perspective(fov_y: Angle, aspect: f32, near: f32, far: f32) -> Option<Self> {
         let fov = fov_y.as_rads();
         let ok = fov > 0.0
             && fov < core::f32::consts::PI
@@ -255,7 +282,9 @@ impl Mat4<View, Clip> {
             .all(|v| v.is_normal())
             .then(|| Self::from_glam(m))
     }
-    /// Right-handed orthographic projection with depth in [0, 1] of the box
+    /// Right-handed orthographic projection of the camera whose view frame
+    /// is `V`, into that camera's own clip space, with depth in [0, 1], of
+    /// the box
     /// `[left, right] × [bottom, top] × [-far, -near]` in view space.
     /// `None` for empty or non-finite boxes, and for boxes whose extent
     /// overflows or underflows `f32` (`orthographic(-f32::MAX, f32::MAX,
@@ -267,7 +296,7 @@ impl Mat4<View, Clip> {
     /// assert!(Mat4::orthographic(-f32::MAX, f32::MAX, -1.0, 1.0, 0.1, 10.0).is_none());
     /// ```
     #[inline]
-    pub fn orthographic(
+    pub fn camera_orthographic(
         left: f32,
         right: f32,
         bottom: f32,
@@ -292,7 +321,35 @@ impl Mat4<View, Clip> {
     }
 }
 
-impl<S: AffineFrame> Mat4<S, Clip> {
+impl Mat4<View, Clip> {
+    /// [`camera_perspective`](Mat4::camera_perspective) for the default
+    /// camera: `View` to `Clip`.
+    ///
+    /// ```
+    /// use typed_math::{degs, Mat4};
+    /// assert!(Mat4::perspective(degs(60.0), 16.0 / 9.0, 0.1, 100.0).is_some());
+    /// assert!(Mat4::perspective(degs(180.0), 1.0, 0.1, 100.0).is_none());
+    /// ```
+    #[inline]
+    pub fn perspective(fov_y: Angle, aspect: f32, near: f32, far: f32) -> Option<Self> {
+        Self::camera_perspective(fov_y, aspect, near, far)
+    }
+    /// [`camera_orthographic`](Mat4::camera_orthographic) for the default
+    /// camera: `View` to `Clip`.
+    #[inline]
+    pub fn orthographic(
+        left: f32,
+        right: f32,
+        bottom: f32,
+        top: f32,
+        near: f32,
+        far: f32,
+    ) -> Option<Self> {
+        Self::camera_orthographic(left, right, bottom, top, near, far)
+    }
+}
+
+impl<S: AffineFrame, V> Mat4<S, ClipOf<V>> {
     /// The point of frame `S` that this projection maps to `ndc` (depth
     /// included): the inverse projection followed by the divide, for picking
     /// and for rays through pixels. `None` if the projection is singular or
@@ -305,7 +362,7 @@ impl<S: AffineFrame> Mat4<S, Clip> {
     /// let ndc = (proj * p).perspective_divide().unwrap();
     /// assert!(proj.unproject(ndc).unwrap().abs_diff_eq(p, 1e-4));
     /// ```
-    pub fn unproject(&self, ndc: Point3<Ndc>) -> Option<Point3<S>> {
+    pub fn unproject(&self, ndc: Point3<NdcOf<V>>) -> Option<Point3<S>> {
         let h = crate::inverse::inverse_mat4(self.0)? * ndc.0.extend(1.0);
         let p = h.truncate() / h.w;
         (h.w != 0.0 && p.is_finite()).then(|| Point3::from_glam(p))
@@ -357,11 +414,11 @@ impl<S: AffineFrame, D: AffineFrame> Transform<Vec3<S>> for Mat4<S, D> {
     }
 }
 
-impl<S: AffineFrame> Transform<Point3<S>> for Mat4<S, Clip> {
-    type Output = ClipPoint;
+impl<S: AffineFrame, V> Transform<Point3<S>> for Mat4<S, ClipOf<V>> {
+    type Output = ClipPointOf<V>;
     #[inline(always)]
-    fn transform(&self, p: Point3<S>) -> ClipPoint {
-        ClipPoint::from_glam(self.0 * p.0.extend(1.0))
+    fn transform(&self, p: Point3<S>) -> ClipPointOf<V> {
+        ClipPointOf::from_glam(self.0 * p.0.extend(1.0))
     }
 }
 
