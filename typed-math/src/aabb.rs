@@ -21,6 +21,11 @@ use crate::{Dir3, Hit, Point3, Ray, Vec3};
 /// assert!(b.contains(Point3::new(0.5, 0.5, 0.5)));
 /// assert!(Aabb::<World>::from_points([]).is_empty());
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Aabb<F> {
     /// The corner with the smallest coordinates.
     pub min: Point3<F>,
@@ -149,6 +154,11 @@ impl<F> FromIterator<Point3<F>> for Aabb<F> {
 /// assert_eq!((span.t_enter, span.t_exit), (2.0, 4.0));
 /// assert_eq!((span.hit.point, span.hit.normal), (Point3::new(-1.0, 0.0, 0.0), Dir3::NEG_X));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct AabbHit<F> {
     /// Ray parameter where the ray's line enters the box (may be negative).
     pub t_enter: f32,

@@ -17,8 +17,10 @@ use crate::math;
 /// assert!((degs(270.0).wrap_signed().as_degs() + 90.0).abs() < 1e-4);
 /// ```
 #[repr(transparent)]
+///
+/// With the `serde` feature an angle is written with its unit
+/// (`{"rad": 1.05}`, `{"deg": 60}`, `"60deg"`); a bare number is refused.
 #[derive(Clone, Copy, PartialEq, PartialOrd, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Angle(f32);
 
 /// An angle in degrees.

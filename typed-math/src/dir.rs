@@ -59,11 +59,17 @@ impl<F> serde::Serialize for Dir3<F> {
         self.0.serialize(s)
     }
 }
-/// Deserializing normalizes, and fails on zero or non-finite vectors.
+/// Deserializing normalizes, and fails on zero or non-finite vectors. A
+/// vector already unit up to rounding (`|len² − 1| ≤ 10⁻⁶`, what
+/// serializing a `Dir3` writes) is kept bit for bit, so a round trip is
+/// exact.
 #[cfg(feature = "serde")]
 impl<'de, F> serde::Deserialize<'de> for Dir3<F> {
     fn deserialize<De: serde::Deserializer<'de>>(d: De) -> Result<Self, De::Error> {
         let v = glam::Vec3::deserialize(d)?;
+        if v.is_finite() && (v.length_squared() - 1.0).abs() <= 1e-6 {
+            return Ok(Self(v, PhantomData));
+        }
         Self::from_glam(v)
             .ok_or_else(|| serde::de::Error::custom("a direction must be finite and non-zero"))
     }

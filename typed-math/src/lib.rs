@@ -27,6 +27,33 @@
 //! (`slice_from_glam`/`slice_to_glam`, or bytemuck's `TransparentWrapper`).
 //! Tagged values are not `bytemuck::Pod`, so no `bytemuck::cast` changes a
 //! frame or a colour space; see [`GpuField`] for GPU structs.
+//!
+//! # Serialized data
+//!
+//! With the `serde` feature every value, transform and shape serializes.
+//!
+//! - **Frames are not in the data.** A `Point3<World>` serializes as its
+//!   coordinates `[x, y, z]`, a `Mat4<Model, World>` as its 16 column-major
+//!   elements, exactly as glam serializes them. The frame is asserted by the
+//!   type the data is deserialized into, as with `from_glam`: a scene format
+//!   fixes the frame of every field by declaring the field's type.
+//! - **Colour spaces are not in the data either**: a `Color<Srgb8>` is
+//!   `[r, g, b]` codes, a `Color<LinearRgb>` three linear floats. Declare
+//!   the space in the type of the field (`Color<Srgb>` for colours written
+//!   by hand or picked in a tool, which is what such numbers usually are).
+//!   `Color<Hsl>` stores its hue as a bare number of radians, like its
+//!   storage.
+//! - **Angles always carry a unit.** An [`Angle`] serializes as
+//!   `{"rad": 1.0471976}` and deserializes from `{"deg": 60}`,
+//!   `{"rad": 1.05}`, `{"turn": 0.25}` or, in human-readable formats, a
+//!   string `"60deg"`, `"1.05rad"`, `"0.25turn"`. A bare number is an error
+//!   that says how to write the unit, so a scene file's `"fov": 60` is
+//!   refused rather than read as 60 radians. [`Polar`] and [`Spherical`]
+//!   hold angles, so their azimuths and elevations carry units too.
+//! - **Invariants are checked**: a [`Dir3`] is normalized and refused if
+//!   zero; a [`Rotation`], [`Orientation`] or the rotation of a [`Rigid`]
+//!   (`{"rotation": [x, y, z, w], "translation": [x, y, z]}`) must be a
+//!   finite, (nearly) unit quaternion.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
@@ -54,6 +81,8 @@ mod point;
 mod polar;
 mod rigid;
 mod rotation;
+#[cfg(feature = "serde")]
+mod serialize;
 mod spherical;
 mod vector;
 

@@ -14,7 +14,7 @@ use crate::{
 /// For an affine destination frame it is an affine map: points move,
 /// vectors ignore the translation, and normals go through
 /// [`normal_matrix`](Mat4::normal_matrix). With `D = Clip` it is a
-/// projection, which applies to points only and yields a [`ClipPoint`].
+/// projection, which applies to points only and yields a [`ClipPointOf`](crate::ClipPointOf).
 ///
 /// Frame-generic constructors and the `then_*` builder methods let a chain of
 /// steps be typed once, at the end, with no intermediate frame spelled out:

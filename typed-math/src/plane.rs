@@ -14,6 +14,11 @@ use crate::{Dir3, Hit, Point3, Ray};
 /// assert_eq!(floor.signed_distance(Point3::new(5.0, 3.0, -2.0)), 2.0);
 /// assert_eq!(floor.project(Point3::new(5.0, 3.0, -2.0)), Point3::new(5.0, 1.0, -2.0));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Plane<F> {
     /// The unit normal; it points to the positive side.
     pub normal: Dir3<F>,

@@ -48,6 +48,11 @@ pub(crate) use impl_geometry_value;
 /// let ray = Ray::new(Point3::<World>::new(0.0, 1.0, 0.0), Dir3::X);
 /// assert_eq!(ray.at(2.0), Point3::new(2.0, 1.0, 0.0));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Ray<F> {
     /// Where the ray starts.
     pub origin: Point3<F>,
@@ -105,6 +110,11 @@ impl<F> Ray<F> {
 /// assert_eq!(hit.normal, Dir3::Z);
 /// assert!(hit.is_front_face(&ray));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Hit<F> {
     /// Distance along the ray: `ray.at(t) == point` up to rounding; `t ≥ 0`.
     pub t: f32,

@@ -19,6 +19,11 @@ use crate::{Aabb, Dir3, Hit, Point3, Ray, Vec3};
 /// assert!(!ball.contains(Point3::new(0.0, 3.5, 0.0)));
 /// assert_eq!(ball.signed_distance(Point3::new(0.0, 4.0, 0.0)), 1.0);
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Sphere<F> {
     /// The centre.
     pub center: Point3<F>,

@@ -61,6 +61,7 @@ fn weighted_diffs<T: Affine, const N: usize>(base: T, terms: [(f32, T); N]) -> T
 /// assert_eq!(curve.tangent(0.0), Vec3::new(3.0, 0.0, 0.0)); // 3·(P1 - P0)
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CubicBezier<T> {
     /// The control points `P0..P3`.
     pub points: [T; 4],
@@ -143,6 +144,7 @@ impl<T: Affine> Curve<T> for CubicBezier<T> {
 /// assert_eq!(h.tangent(1.0), Vec3::Y);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Hermite<T: Affine> {
     /// The start point.
     pub p0: T,
@@ -241,6 +243,7 @@ impl<T: Affine> Curve<T> for Hermite<T> {
 /// assert_eq!(seg.tangent(0.0), Vec3::X);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CatmullRom<T> {
     /// The control points; the segment interpolates `points[1]` and
     /// `points[2]`.
@@ -399,6 +402,7 @@ impl<'a, T: Affine> CatmullRomSpline<'a, T> {
 /// assert_eq!(seg.eval(1.0), Point3::new(12.0, 0.0, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct BSpline<T> {
     /// The control points `P0..P3`.
     pub points: [T; 4],

@@ -158,6 +158,21 @@ macro_rules! impl_tagged_matrix {
                 self.0.abs_diff_eq(other.0, max_abs_diff)
             }
         }
+        /// Serializes as the glam matrix (column-major); the frames are not
+        /// in the data.
+        #[cfg(feature = "serde")]
+        impl<S, D> serde::Serialize for $ty<S, D> {
+            fn serialize<Ser: serde::Serializer>(&self, s: Ser) -> Result<Ser::Ok, Ser::Error> {
+                self.0.serialize(s)
+            }
+        }
+        /// Deserializes a glam matrix, asserting that it maps `S` to `D`.
+        #[cfg(feature = "serde")]
+        impl<'de, S, D> serde::Deserialize<'de> for $ty<S, D> {
+            fn deserialize<De: serde::Deserializer<'de>>(d: De) -> Result<Self, De::Error> {
+                <$glam>::deserialize(d).map(Self::from_glam)
+            }
+        }
         $crate::transform::mul_via_transform!($ty);
     };
 }

@@ -22,6 +22,11 @@ use crate::{Aabb, Dir3, Hit, Plane, Point3, Ray, Vec3};
 /// assert_eq!(tri.barycentric(Point3::new(1.0, 0.5, 0.0)), Some((0.5, 0.25)));
 /// assert_eq!(tri.point_at(0.5, 0.25), Point3::new(1.0, 0.5, 0.0));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct Triangle<F> {
     /// The corners `a, b, c`, in winding order.
     pub vertices: [Point3<F>; 3],
@@ -199,6 +204,11 @@ impl<F> Triangle<F> {
 /// let [ca, cb, cc] = [Vec3::<World>::X, Vec3::Y, Vec3::Z];
 /// assert_eq!(barycentric(ca, cb, cc, hit.u, hit.v), Vec3::new(0.25, 0.25, 0.5));
 /// ```
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound = "")
+)]
 pub struct TriangleHit<F> {
     /// Where and at what distance the ray met the triangle, with the
     /// triangle's geometric normal.
@@ -224,6 +234,7 @@ impl_geometry_value!(TriangleHit { hit, u, v });
 /// assert!(from_back.intersect_triangle(&tri, Culling::DoubleSided).is_some());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Culling {
     /// Both sides of a triangle are hit (glass, foliage, shadow rays through
     /// open meshes).
