@@ -2,7 +2,7 @@
 
 use core::marker::PhantomData;
 
-use crate::{Linear, NdcOf, Point3, View};
+use crate::{Linear, Mat4, NdcOf, Point3, Transform, View};
 
 /// A point in the homogeneous clip space of the camera whose view frame is
 /// `V` (x, y in [-w, w], z in [0, w] when visible). Produced only by
@@ -175,3 +175,34 @@ impl<V> ClipPointOf<V> {
     }
 }
 crate::impl_affine_for_linear!(ClipPointOf<V>, [V]);
+
+mod sealed {
+    /// Keeps [`TransformClipPoint`](super::TransformClipPoint) unimplementable.
+    pub trait Sealed {}
+}
+
+/// Never implemented: it exists to explain why no matrix applies to a clip
+/// point (`viewport * clip`, `inverse_projection * clip`).
+///
+/// A clip point is homogeneous: its meaning depends on `w`, so it must be
+/// divided first. The bound sits on the clip point so that rustc reports
+/// this trait's message rather than a bare "cannot multiply".
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is a homogeneous clip-space point: `{M}` cannot transform it",
+    label = "divide by w first",
+    note = "reach NDC with `clip.perspective_divide()`, then apply the viewport: \
+            `Mat4::viewport(w, h) * ndc`",
+    note = "to go back from NDC to the projection's source frame, use \
+            `projection.unproject(ndc)`, which includes the divide"
+)]
+pub trait TransformClipPoint<M>: sealed::Sealed {}
+
+impl<S, D, V> Transform<ClipPointOf<V>> for Mat4<S, D>
+where
+    ClipPointOf<V>: TransformClipPoint<Mat4<S, D>>,
+{
+    type Output = ClipPointOf<V>;
+    fn transform(&self, _: ClipPointOf<V>) -> ClipPointOf<V> {
+        unreachable!("TransformClipPoint has no implementations")
+    }
+}

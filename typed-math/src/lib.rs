@@ -97,7 +97,7 @@ pub use affine::{
     AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, centroid, lerp,
 };
 pub use angle::{Angle, degs, rads, turns};
-pub use clip::{ClipPoint, ClipPointOf};
+pub use clip::{ClipPoint, ClipPointOf, TransformClipPoint};
 pub use color::{
     AlphaColorSpace, Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb,
     LinearRgba, PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb,
