@@ -42,7 +42,9 @@ mod sealed {
     label = "a point accepts only a vector of its own frame here",
     note = "points cannot be added: subtract two points to get a vector (`p - q`), \
             or add a vector (`p + v`); to average points use `lerp` or `barycentric`",
-    note = "values of different frames never mix: transform one into the other's frame first"
+    note = "values of different frames never mix: transform one into the other's frame first",
+    note = "a `Normal3` is a surface orientation, not a displacement: to move along it, \
+            add a direction times a distance (`p + n.normalize_or(fallback) * d`)"
 )]
 pub trait PointOffset<P>: Copy + sealed::Sealed {
     #[doc(hidden)]
@@ -166,7 +168,9 @@ macro_rules! point_ops {
 #[diagnostic::on_unimplemented(
     message = "cannot subtract `{Self}` from `{P}`",
     label = "only a point or a vector of the same frame can be subtracted here",
-    note = "values of different frames never mix: transform one into the other's frame first"
+    note = "values of different frames never mix: transform one into the other's frame first",
+    note = "a `Normal3` is a surface orientation, not a displacement: to move along it, \
+            subtract a direction times a distance (`p - n.normalize_or(fallback) * d`)"
 )]
 pub trait PointSub<P>: Copy + sealed::Sealed {
     /// `Vec` for point − point, the point type for point − vector.
