@@ -157,7 +157,7 @@ impl Image {
     /// The pixels as tightly packed RGBA8 bytes, mutable (a backend fills
     /// an [`Image::new`] this way, without a second buffer).
     pub fn as_bytes_mut(&mut self) -> &mut [u8] {
-        bytemuck::cast_slice_mut(&mut self.pixels)
+        srgba8_bytes_mut(&mut self.pixels)
     }
     /// The pixel at column `x`, row `y`, or `None` outside the image.
     pub fn pixel(&self, x: u32, y: u32) -> Option<Color<Srgba8>> {
@@ -231,7 +231,7 @@ impl Image {
         }
         let mut pixels = try_with_capacity(n, width, height)?;
         pixels.resize(n, Color::<Srgba8>::TRANSPARENT);
-        let buf: &mut [u8] = bytemuck::cast_slice_mut(&mut pixels);
+        let buf: &mut [u8] = srgba8_bytes_mut(&mut pixels);
         let info = reader.next_frame(&mut buf[..size]).map_err(png_err)?;
         if (info.width, info.height) != (width, height) {
             return Err(ImageError::Png {
@@ -357,4 +357,12 @@ fn with_path(e: ImageError, path: &Path) -> ImageError {
         },
         other => other,
     }
+}
+
+/// The bytes of sRGB8 pixels, mutable: through the colour's transparent
+/// wrapper of its `[u8; 4]` storage (tagged colours are not `Pod`, so that
+/// no byte cast changes their colour space).
+fn srgba8_bytes_mut(pixels: &mut [Color<Srgba8>]) -> &mut [u8] {
+    <Color<Srgba8> as bytemuck::TransparentWrapper<[u8; 4]>>::peel_slice_mut(pixels)
+        .as_flattened_mut()
 }

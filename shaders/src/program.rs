@@ -50,8 +50,8 @@ pub struct FragmentInput {
 
 /// The material uniform block of a program: a `Pod` struct with a WGSL
 /// declaration (see [`wgsl_struct!`](crate::wgsl_struct)), or [`NoParams`].
-pub trait Params: WgslStruct + Send + Sync {}
-impl<T: WgslStruct + Send + Sync> Params for T {}
+pub trait Params: WgslStruct + bytemuck::Pod + Send + Sync {}
+impl<T: WgslStruct + bytemuck::Pod + Send + Sync> Params for T {}
 
 /// The parameter block of a program that has none: it binds nothing.
 #[repr(C)]
@@ -79,7 +79,7 @@ impl WgslStruct for NoParams {
 /// across each triangle. Declare them with [`varyings!`](crate::varyings):
 /// every field is an interpolable typed-math value (points, vectors,
 /// normals, linear colours, `f32`), at most [`MAX_VARYING_FLOATS`] lanes.
-pub trait Varyings: WgslStruct + Send + Sync {
+pub trait Varyings: WgslStruct + bytemuck::Pod + Send + Sync {
     /// The value with its lanes in a block (the rest zero).
     #[inline(always)]
     fn to_block(&self) -> VaryingBlock {

@@ -1110,7 +1110,7 @@ fn programs_over_the_binding_limits_are_refused_by_the_scene() {
     shaders::wgsl_struct! {
         /// 272 bytes: over the 256-byte limit.
         pub struct Huge {
-            pub m: [typed_math::Mat4<typed_math::World, typed_math::World>; 4],
+            pub m: [glam::Mat4; 4],
             pub extra: Color<LinearRgba>,
         }
     }

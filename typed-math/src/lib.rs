@@ -55,11 +55,40 @@
 //!    you know two frames coincide.
 //! 3. **Zero-copy slices:** `slice_from_glam` / `slice_to_glam` (e.g.
 //!    [`Point3::slice_from_glam`]) view a `&[glam::Vec3]` as
-//!    `&[Point3<F>]` and back without copying (bytemuck casts), so vertex
-//!    buffers cross the boundary as they are.
+//!    `&[Point3<F>]` and back without copying (bytemuck's
+//!    `TransparentWrapper`), so vertex buffers cross the boundary as they
+//!    are. Tagged values are not `bytemuck::Pod`, so no `bytemuck::cast`
+//!    changes a frame or a colour space; see [`GpuField`] for GPU structs.
 //!
 //! Existing glam code adopts the types gradually, one function at a time
 //! (the `glam_interop` example in the `examples` crate walks through it).
+//!
+//! # Serialized data
+//!
+//! With the `serde` feature every value, transform and shape serializes.
+//!
+//! - **Frames are not in the data.** A `Point3<World>` serializes as its
+//!   coordinates `[x, y, z]`, a `Mat4<Model, World>` as its 16 column-major
+//!   elements, exactly as glam serializes them. The frame is asserted by the
+//!   type the data is deserialized into, as with `from_glam`: a scene format
+//!   fixes the frame of every field by declaring the field's type.
+//! - **Colour spaces are not in the data either**: a `Color<Srgb8>` is
+//!   `[r, g, b]` codes, a `Color<LinearRgb>` three linear floats. Declare
+//!   the space in the type of the field (`Color<Srgb>` for colours written
+//!   by hand or picked in a tool, which is what such numbers usually are).
+//!   `Color<Hsl>` stores its hue as a bare number of radians, like its
+//!   storage.
+//! - **Angles always carry a unit.** An [`Angle`] serializes as
+//!   `{"rad": 1.0471976}` and deserializes from `{"deg": 60}`,
+//!   `{"rad": 1.05}`, `{"turn": 0.25}` or, in human-readable formats, a
+//!   string `"60deg"`, `"1.05rad"`, `"0.25turn"`. A bare number is an error
+//!   that says how to write the unit, so a scene file's `"fov": 60` is
+//!   refused rather than read as 60 radians. [`Polar`] and [`Spherical`]
+//!   hold angles, so their azimuths and elevations carry units too.
+//! - **Invariants are checked**: a [`Dir3`] is normalized and refused if
+//!   zero; a [`Rotation`], [`Orientation`] or the rotation of a [`Rigid`]
+//!   (`{"rotation": [x, y, z, w], "translation": [x, y, z]}`) must be a
+//!   finite, (nearly) unit quaternion.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
@@ -74,7 +103,10 @@ mod angle;
 mod clip;
 mod color;
 mod dir;
+mod dot;
 mod frame;
+mod gpu;
+mod inverse;
 mod mat3;
 mod mat4;
 mod math;
@@ -84,6 +116,8 @@ mod point;
 mod polar;
 mod rigid;
 mod rotation;
+#[cfg(feature = "serde")]
+mod serialize;
 mod spherical;
 mod vector;
 
@@ -99,16 +133,20 @@ pub mod random;
 
 pub mod glam_compat;
 
-pub use affine::{AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, lerp};
+pub use affine::{
+    AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, centroid, lerp,
+};
 pub use angle::{Angle, degs, rads, turns};
-pub use clip::ClipPoint;
+pub use clip::{ClipPoint, ClipPointOf, TransformClipPoint};
 pub use color::{
-    Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb, LinearRgba,
-    PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba,
-    srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+    AlphaColorSpace, Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb,
+    LinearRgba, PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb,
+    linear_rgba, srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
 };
 pub use dir::Dir3;
-pub use frame::{AffineFrame, Clip, Frame, Model, Ndc, Screen, View, World};
+pub use dot::{DotOperand, TangentOperand};
+pub use frame::{AffineFrame, Clip, ClipOf, Frame, Model, Ndc, NdcOf, Screen, View, World};
+pub use gpu::GpuField;
 pub use mat3::Mat3;
 pub use mat4::Mat4;
 pub use normal::Normal3;
@@ -135,10 +173,10 @@ pub use glam;
 pub mod prelude {
     pub use crate::{Aabb, Culling, Curve, Hit, Plane, Ray, Sphere, Triangle};
     pub use crate::{
-        Affine, AffineFrame, Angle, Clip, ClipPoint, Dir3, EulerOrder, Frame, Linear, Mat3, Mat4,
-        Model, Ndc, Normal3, NormalMatrix, Orientation, Point2, Point3, Polar, Rigid, Rotation,
-        Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric, degs, lerp, rads,
-        turns,
+        Affine, AffineFrame, Angle, Clip, ClipOf, ClipPoint, ClipPointOf, Dir3, EulerOrder, Frame,
+        Linear, Mat3, Mat4, Model, Ndc, NdcOf, Normal3, NormalMatrix, Orientation, Point2, Point3,
+        Polar, Rigid, Rotation, Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric,
+        centroid, degs, lerp, rads, turns,
     };
     pub use crate::{
         Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,

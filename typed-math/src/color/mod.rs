@@ -23,13 +23,15 @@ mod transfer;
 
 pub use rgb::{hsl, linear_rgb, linear_rgba, srgb, srgb8, srgba, srgba8};
 pub use space::{
-    ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba, SameColorSpace,
-    Srgb, Srgb8, Srgba, Srgba8,
+    AlphaColorSpace, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
+    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8,
 };
 pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 
 /// A colour in the colour space `S`, stored exactly as `S::Storage`
-/// (`#[repr(transparent)]`, [`bytemuck::Pod`]).
+/// (`#[repr(transparent)]`; [`bytemuck::TransparentWrapper`] of the
+/// storage and [`GpuField`](crate::GpuField), deliberately not
+/// [`bytemuck::Pod`], so that no cast reinterprets one space as another).
 ///
 /// ```
 /// use typed_math::{lerp, Color, LinearRgb, Srgb8};
@@ -93,9 +95,16 @@ impl<S: ColorSpace> fmt::Debug for Color<S> {
 // the size, alignment, absence of padding and valid bit patterns of
 // `S::Storage` (also asserted at compile time for every space).
 unsafe impl<S: ColorSpace> bytemuck::Zeroable for Color<S> {}
-// SAFETY: as above; `Color<S>` is `Copy`, and `'static` because `S: 'static`
-// (a `ColorSpace` bound) and `S::Storage: 'static` (implied by `Pod`).
-unsafe impl<S: ColorSpace> bytemuck::Pod for Color<S> {}
+// SAFETY: as above, `S::Storage` is `Pod`: no padding, no uninitialized
+// bytes, no interior mutability; `Color<S>` is `Copy`, and `'static` because
+// `S: 'static` (a `ColorSpace` bound) and `S::Storage: 'static` (`Pod`).
+unsafe impl<S: ColorSpace> bytemuck::NoUninit for Color<S> {}
+// SAFETY: `#[repr(transparent)]` over `S::Storage`, its only
+// non-zero-sized field.
+unsafe impl<S: ColorSpace> bytemuck::TransparentWrapper<S::Storage> for Color<S> {}
+// SAFETY: every bit pattern of `S::Storage` is a valid colour of space `S`
+// (the wrapper adds no invariant) and there is no padding.
+unsafe impl<S: ColorSpace> crate::GpuField for Color<S> {}
 
 impl<S: ColorSpace> Color<S> {
     /// Wraps a raw storage value, asserting that it is in space `S`.
@@ -112,23 +121,46 @@ impl<S: ColorSpace> Color<S> {
     /// colours in space `S`, zero-copy.
     #[inline]
     pub fn slice_from_storage(values: &[S::Storage]) -> &[Self] {
-        bytemuck::cast_slice(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::wrap_slice(values)
     }
     /// Views a mutable slice of raw storage values as colours in space `S`.
     #[inline]
     pub fn slice_from_storage_mut(values: &mut [S::Storage]) -> &mut [Self] {
-        bytemuck::cast_slice_mut(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::wrap_slice_mut(values)
     }
     /// Views a slice of colours as their raw storage values, zero-copy.
     #[inline]
     pub fn slice_to_storage(values: &[Self]) -> &[S::Storage] {
-        bytemuck::cast_slice(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::peel_slice(values)
     }
     /// Views a mutable slice of colours as their raw storage values.
     #[inline]
     pub fn slice_to_storage_mut(values: &mut [Self]) -> &mut [S::Storage] {
-        bytemuck::cast_slice_mut(values)
+        <Self as bytemuck::TransparentWrapper<S::Storage>>::peel_slice_mut(values)
     }
+}
+
+/// The constants every space shares, in one generic impl so that
+/// `Color::WHITE` needs no turbofish where the space is known.
+///
+/// ```
+/// use typed_math::{Color, LinearRgb, LinearRgba, Srgba8};
+/// let background: Color<LinearRgb> = Color::BLACK;
+/// let clear: Color<Srgba8> = Color::TRANSPARENT;
+/// fn tint(c: Color<LinearRgba>) -> f32 { c.r() }
+/// assert_eq!(tint(Color::WHITE), 1.0);
+/// assert_eq!((background, clear.a()), (Color::<LinearRgb>::new(0.0, 0.0, 0.0), 0));
+/// ```
+impl<S: ColorSpace> Color<S> {
+    /// Black: no light (opaque where the space has alpha).
+    pub const BLACK: Self = Self::from_storage(S::BLACK_STORAGE);
+    /// Reference white (opaque where the space has alpha).
+    pub const WHITE: Self = Self::from_storage(S::WHITE_STORAGE);
+}
+
+impl<S: AlphaColorSpace> Color<S> {
+    /// Transparent black, `(0, 0, 0, 0)`.
+    pub const TRANSPARENT: Self = Self::from_storage(S::TRANSPARENT_STORAGE);
 }
 
 impl<S: LinearColorSpace> Color<S> {
