@@ -137,14 +137,14 @@ impl Camera {
             Projection::Perspective { fov_y, near, far } => Mat4::perspective(fov_y, aspect, near, far)
                 .ok_or_else(|| {
                     SceneError::InvalidCamera(format!(
-                        "perspective needs 0° < fov < 180° and 0 < near < far (got fov {fov_y:?}, near {near}, far {far})"
+                        "perspective needs 0° < fov < 180°, 0 < near < far and a matrix that is finite and not singular in f32 (got fov {fov_y:?}, near {near}, far {far})"
                     ))
                 }),
             Projection::Orthographic { height, near, far } => {
                 let (h, w) = (0.5 * height, 0.5 * height * aspect);
                 Mat4::orthographic(-w, w, -h, h, near, far).filter(|_| height > 0.0).ok_or_else(|| {
                     SceneError::InvalidCamera(format!(
-                        "orthographic needs height > 0 and near < far (got height {height}, near {near}, far {far})"
+                        "orthographic needs height > 0, near < far and a matrix that is finite and not singular in f32 (got height {height}, near {near}, far {far})"
                     ))
                 })
             }

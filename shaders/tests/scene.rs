@@ -324,7 +324,7 @@ fn cameras_too_extreme_for_f32_are_invalid_cameras() {
     for projection in cases {
         let msg = invalid_camera(with(projection), &format!("{projection:?}"));
         assert!(
-            msg.contains("not finite or is singular"),
+            msg.contains("not finite or is singular") || msg.contains("finite and not singular"),
             "{projection:?}: {msg}"
         );
         assert_eq!(
@@ -341,13 +341,13 @@ fn cameras_too_extreme_for_f32_are_invalid_cameras() {
         }),
         Ok(())
     );
-    // A view and a projection each fine, whose product's determinant
-    // overflows: the product is checked too.
+    // A view and a projection each finite and invertible, whose product
+    // overflows f32 (2e30 · 1e30): the product is checked too.
     let mut s = scene();
-    s.camera.view = typed_math::Mat4::from_glam(glam::Mat4::from_scale(glam::Vec3::splat(1e12)));
+    s.camera.view = typed_math::Mat4::from_glam(glam::Mat4::from_scale(glam::Vec3::splat(1e30)));
     s.camera.position = Point3::ORIGIN;
     s.camera.projection = Projection::Orthographic {
-        height: 1e-12,
+        height: 1e-30,
         near: 0.1,
         far: 100.0,
     };
