@@ -5,7 +5,8 @@
 //! A program's vertex and fragment stages are Rust functions over
 //! typed-math types. The CPU backend calls them natively: its rasterizer
 //! carries the varyings as a fixed [`VaryingBlock`] of `f32` lanes and calls
-//! the fragment stage once per batch of fragments (a row span of a tile), so
+//! the fragment stage once per batch of fragments (of one triangle in one
+//! tile, at most 64), so
 //! the only dynamic dispatch is per draw and per batch, never per fragment;
 //! inside a batch the calls are static and inline. The GPU backend gets the
 //! WGSL that [`Program::wgsl`] assembles: the shared declarations and

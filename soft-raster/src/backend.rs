@@ -2,7 +2,7 @@
 //! call, every instance drawn by its material's [`shaders::Program`] run
 //! natively through [`Rasterizer::draw_batched`]: one virtual call per
 //! [`VERTEX_BATCH`](crate::pipeline::VERTEX_BATCH) vertices (the batches
-//! shade in parallel) and one per row span of fragments, never one per
+//! shade in parallel) and one per batch of fragments, never one per
 //! vertex or fragment.
 
 use std::collections::HashMap;

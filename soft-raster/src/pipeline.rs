@@ -217,13 +217,13 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     /// [`MAX_BATCH`](crate::MAX_BATCH)); it writes `colors[i]` for the
     /// fragment with `inputs[i]` and `varyings[i]` and returns the
     /// [`DiscardMask`] of the fragments to drop (0 to keep all). A batch
-    /// holds the fragments of one triangle in one row of one tile that
-    /// passed the depth test, in increasing x (not necessarily adjacent),
-    /// so a wide shader can take them several at a time.
+    /// holds fragments of one triangle in one tile that passed the depth
+    /// test, row by row and in increasing x within a row (not necessarily
+    /// adjacent), so a wide shader can take them several at a time.
     ///
     /// A dynamically dispatched shader (such as a `shaders::DynProgram`)
     /// therefore costs one virtual call per [`VERTEX_BATCH`] vertices and
-    /// one per row span, never one per vertex or fragment. Errors and
+    /// one per fragment batch, never one per vertex or fragment. Errors and
     /// culling as in [`draw`](Rasterizer::draw).
     ///
     /// ```

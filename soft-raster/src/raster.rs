@@ -2,12 +2,13 @@
 //! interpolation, early depth test, batched fragment shading and output
 //! merge.
 //!
-//! The fragments of a row span (one triangle, one row of one tile, at most
-//! [`TILE`] pixels) that pass the depth test are collected into a
-//! [`FragmentBatch`]-shaped buffer and shaded by one call of the batch
-//! fragment shader, then merged in order. A dynamically dispatched shader
-//! (a `DynProgram`) therefore costs one virtual call per span, not per
-//! fragment.
+//! The fragments of one triangle in one tile that pass the depth test are
+//! collected, row after row, into a buffer of at most [`MAX_BATCH`] and
+//! shaded by one call of the batch fragment shader whenever the next row
+//! might not fit (and at the end of the triangle), then merged in order.
+//! A triangle's fragments are distinct pixels, so merging a few rows later
+//! gives the same image. A dynamically dispatched shader (a `DynProgram`)
+//! therefore costs one virtual call per batch, not per fragment or row.
 
 use shaders::FragmentInput;
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
@@ -36,13 +37,15 @@ pub struct Fragment<V> {
 /// ignored.
 pub type DiscardMask = u64;
 
-/// Most fragments in one batch: one row of one tile.
+/// Most fragments in one batch: one row of one tile (a batch holds one row
+/// or more of one triangle).
 pub const MAX_BATCH: usize = TILE as usize;
 const _: () = assert!(MAX_BATCH <= DiscardMask::BITS as usize);
 // In-tile pixel indices fit the batch's `u16`s.
 const _: () = assert!(TILE * TILE <= 1 << 16);
 
-/// The fragments of one row span that passed the depth test, in structure
+/// The fragments of one triangle (one or more rows of a tile) that passed
+/// the depth test, in structure
 /// of arrays: the batch shader reads `inputs[..len]` and `varyings[..len]`
 /// and writes `colors[..len]`; `index` is where each goes in the tile.
 pub(crate) struct Batch<V> {
@@ -113,6 +116,15 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     for y in y0..=y1 {
         let sy = y as i64 * ONE + HALF;
         let e: [i64; 3] = core::array::from_fn(|i| ed.a[i] * sx + ed.b[i] * sy + ed.c[i]);
+        // One batch holds the rows of this triangle in this tile until the
+        // next row might not fit: its fragments are distinct pixels, so
+        // merging them a few rows later changes nothing, and small
+        // triangles cost one shader call instead of one per row.
+        if let Some(b) = batch.as_mut()
+            && b.len + width as usize > MAX_BATCH
+        {
+            flush(b, tile, state, fs, enc, counts);
+        }
         if width <= NARROW {
             // Few pixels: test each.
             let mut e = e;
@@ -125,9 +137,6 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 e[0] += step[0];
                 e[1] += step[1];
                 e[2] += step[2];
-            }
-            if let Some(batch) = batch {
-                flush(batch, tile, state, fs, enc, counts);
             }
             continue;
         }
@@ -201,6 +210,8 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             e[2] += step[2];
             x += 1;
         }
+    }
+    if let Some(batch) = batch {
         flush(batch, tile, state, fs, enc, counts);
     }
 }
@@ -305,7 +316,8 @@ fn push_fragment<V: Affine>(
         Interpolation::Linear => interp.at(l1, l2),
         Interpolation::Flat => interp.v0,
     };
-    // A span lies in one row of one tile: never more than MAX_BATCH.
+    // The batch is flushed before a row that might not fit: never more
+    // than MAX_BATCH.
     let n = batch.len;
     batch.index[n] = in_tile(x, y) as u16;
     batch.inputs[n] = FragmentInput {

@@ -230,7 +230,9 @@ fn triangle() -> [(ClipPoint, f32); 3] {
 
 #[test]
 fn batch_discard_mask_drops_exactly_the_marked_fragments() {
-    let mut target = Target::new(8, 8, ColorFormat::Rgba8Srgb).unwrap();
+    // 8 × 4 pixels: one batch of 32 (a batch holds a triangle's rows in a
+    // tile), so bit 63 lies past it.
+    let mut target = Target::new(8, 4, ColorFormat::Rgba8Srgb).unwrap();
     target.clear(linear_rgba(0.0, 0.0, 0.0, 1.0), 1.0);
     let mut raster = Rasterizer::new();
     let stats = raster
@@ -243,6 +245,7 @@ fn batch_discard_mask_drops_exactly_the_marked_fragments() {
                 out.extend_from_slice(batch)
             },
             |inputs: &[FragmentInput], _: &[f32], out: &mut [Color<LinearRgba>]| {
+                assert!(inputs.len() < 64);
                 let mut discard = 0;
                 for (i, (input, o)) in inputs.iter().zip(out).enumerate() {
                     *o = linear_rgba(1.0, 1.0, 1.0, 1.0);
@@ -256,10 +259,10 @@ fn batch_discard_mask_drops_exactly_the_marked_fragments() {
             },
         )
         .unwrap();
-    assert_eq!(stats.fragments_shaded, 64);
-    assert_eq!(stats.fragments_discarded, 32);
-    assert_eq!(stats.fragments_written, 32);
-    for y in 0..8 {
+    assert_eq!(stats.fragments_shaded, 32);
+    assert_eq!(stats.fragments_discarded, 16);
+    assert_eq!(stats.fragments_written, 16);
+    for y in 0..4 {
         for x in 0..8 {
             let written = target.depth_at(x, y).unwrap() < 1.0;
             assert_eq!(written, (x + y) % 2 == 0, "{x},{y}");
