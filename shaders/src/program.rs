@@ -27,9 +27,13 @@ use crate::uniforms::{
     Vertex,
 };
 
-/// Most `f32` lanes a program's varyings may occupy (64 bytes, four WGSL
-/// inter-stage locations' worth of `vec4`s).
-pub const MAX_VARYING_FLOATS: usize = 16;
+/// Most `f32` lanes a program's varyings may occupy: 48 bytes, three
+/// WGSL `vec4` locations' worth (a position, a normal, texture coordinates
+/// and a colour). The CPU rasterizer carries this many lanes per vertex and
+/// fragment whatever the program, so the limit is a cost: at 16 lanes the
+/// vertex-bound benchmark (1M tiny triangles) ran about 8% slower than at
+/// 12 (soft-raster/BENCHMARKS.md). Size classes per program would lift it.
+pub const MAX_VARYING_FLOATS: usize = 12;
 
 /// Largest uniform block a material may have, in bytes; also the stride of
 /// material blocks in the GPU backend's uniform buffer.
