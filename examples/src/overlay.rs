@@ -45,3 +45,33 @@ pub fn text_overlay(width: u32, height: u32) -> Result<Scene, RenderError> {
         ],
     )
 }
+
+/// The lit bunny with its wireframe (1 px, dark) and a sparse set of its
+/// normals (green), the debug views that [`shaders::lines`] builds.
+pub fn wireframe_bunny(width: u32, height: u32) -> Result<Scene, RenderError> {
+    use shaders::lines::{line_mesh, normal_lines, wireframe};
+    let mut scene = crate::scenes::scene("lit_bunny", width, height).expect("a known scene")?;
+    let bunny = scene.instances[0].clone();
+    let mesh_err = |e: shaders::MeshError| RenderError::Backend {
+        backend: "scene",
+        message: e.to_string(),
+    };
+    let mut segments = wireframe(
+        &bunny.mesh,
+        bunny.transform,
+        linear_rgba(0.05, 0.05, 0.1, 1.0),
+    );
+    let normals = normal_lines(
+        &bunny.mesh,
+        bunny.transform,
+        0.08,
+        linear_rgba(0.1, 0.9, 0.2, 1.0),
+    );
+    segments.extend(normals.into_iter().step_by(7));
+    scene.add(Instance {
+        mesh: Arc::new(line_mesh(&segments).map_err(mesh_err)?),
+        transform: Mat4::IDENTITY,
+        material: Material::lines(1.0, width, height),
+    });
+    Ok(scene)
+}

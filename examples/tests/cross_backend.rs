@@ -155,6 +155,12 @@ fn text_overlay() {
 }
 
 #[test]
+fn wireframe_bunny() {
+    let scene = examples::overlay::wireframe_bunny(WIDTH, HEIGHT).expect("scene builds");
+    check_scene("wireframe_bunny", &scene, 0.15);
+}
+
+#[test]
 fn particle_ball() {
     let scene = examples::particles::particle_ball(WIDTH, HEIGHT, 10_000).expect("scene builds");
     check_scene("particle_ball", &scene, 0.1);

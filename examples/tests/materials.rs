@@ -128,3 +128,56 @@ fn toon_shading_has_few_distinct_diffuse_levels() {
     // Without banding a lit sphere would show a smooth ramp of many colours.
     assert!(by_count.len() > 3);
 }
+
+#[cfg(feature = "soft")]
+#[test]
+fn lines_are_as_wide_as_asked_and_survive_the_near_plane() {
+    use shaders::lines::{Segment, line_mesh};
+    use std::sync::Arc;
+    use typed_math::{Mat4, Point3, degs, linear_rgba};
+    let (w, h) = (64u32, 48u32);
+    let render = |segments: &[Segment], width: f32| {
+        let camera =
+            shaders::Camera::look_at(Point3::new(0.0, 0.0, 4.0), Point3::ORIGIN, degs(45.0), w, h)
+                .unwrap();
+        let mut scene = shaders::Scene::new(camera);
+        scene.add(shaders::Instance {
+            mesh: Arc::new(line_mesh(segments).unwrap()),
+            transform: Mat4::IDENTITY,
+            material: shaders::Material::lines(width, w, h),
+        });
+        let image = soft_raster::SoftBackend::new().render(&scene).unwrap();
+        let clear = scene.clear_color.to_srgb8();
+        (image, clear)
+    };
+    let red = linear_rgba(1.0, 0.0, 0.0, 1.0);
+    let horizontal = Segment {
+        start: Point3::new(-1.0, 0.0, 0.0),
+        end: Point3::new(1.0, 0.0, 0.0),
+        color: red,
+    };
+    for width in [1.0, 3.0, 6.0] {
+        let (image, clear) = render(&[horizontal], width);
+        // The column through the middle crosses the line: `width` pixels.
+        let column = (0..h)
+            .filter(|&y| image.pixel(w / 2, y).unwrap() != clear)
+            .count();
+        assert_eq!(column as f32, width, "width {width}");
+    }
+    // From behind the eye to in front of it: the visible part is drawn.
+    let through = Segment {
+        start: Point3::new(0.3, -0.2, 10.0),
+        end: Point3::new(0.3, -0.2, -3.0),
+        color: red,
+    };
+    let (image, clear) = render(&[through], 2.0);
+    assert!(image.pixels().iter().any(|p| *p != clear));
+    // Wholly behind the eye: nothing.
+    let behind = Segment {
+        start: Point3::new(0.0, 0.0, 6.0),
+        end: Point3::new(1.0, 0.0, 8.0),
+        color: red,
+    };
+    let (image, clear) = render(&[behind], 2.0);
+    assert!(image.pixels().iter().all(|p| *p == clear));
+}

@@ -57,6 +57,7 @@ mod id;
 pub mod image;
 pub mod layout;
 pub mod limits;
+pub mod lines;
 pub mod mesh;
 pub mod program;
 pub mod raster_state;

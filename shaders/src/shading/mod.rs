@@ -20,6 +20,7 @@ pub mod blinn_phong;
 pub mod depth;
 pub mod lambert;
 pub mod lighting;
+pub mod line;
 pub mod normals;
 pub mod sprite;
 pub mod surface;
