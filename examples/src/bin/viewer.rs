@@ -44,7 +44,8 @@
 //!
 //! `C` switches camera, `B` switches backend (GPU renders straight into the
 //! window's surface texture; CPU frames are uploaded and blitted through the
-//! same surface), `R` resets the camera, `Esc` quits. The title shows the
+//! same surface), `R` resets the camera, `Esc` quits. The frame time is
+//! drawn in the top-left corner (text through the pipeline). The title shows the
 //! backend, the camera and the frame time.
 //!
 //! The window is X11 (winit's `x11` feature only, to keep the build small;
@@ -436,6 +437,10 @@ struct Viewer {
     title_at: Instant,
     lingering: bool,
     linger_until: Option<Instant>,
+    /// The on-screen frame time: the font atlas and the label, drawn by the
+    /// backend with the scene (refreshed with the title).
+    hud_atlas: Arc<shaders::Texture>,
+    hud: Option<Arc<shaders::Mesh>>,
 }
 
 impl Viewer {
@@ -530,6 +535,8 @@ impl Viewer {
             title_at: Instant::now(),
             lingering: false,
             linger_until: None,
+            hud_atlas: Arc::new(shaders::text::font_atlas().map_err(|e| e.to_string())?),
+            hud: None,
         })
     }
 
@@ -674,6 +681,18 @@ impl Viewer {
             self.scene.camera.position = eye;
         }
 
+        // The frame time in the corner, drawn through the pipeline like the
+        // scene (the label is rebuilt with the title, 4 times a second).
+        let mut scene = self.scene.clone();
+        if let Some(hud) = &self.hud {
+            let (w, h) = (scene.camera.width, scene.camera.height);
+            scene.add(shaders::Instance {
+                mesh: hud.clone(),
+                transform: typed_math::Mat4::IDENTITY,
+                material: shaders::Material::text(self.hud_atlas.clone(), w, h),
+            });
+        }
+
         let ctx = self.gpu.context();
         let Some(frame) = self.presenter.acquire(ctx).map_err(|e| e.to_string())? else {
             // Skipped (occluded, or the swapchain was just reconfigured):
@@ -684,13 +703,13 @@ impl Viewer {
             Which::Gpu => {
                 let format = self.presenter.view_format();
                 self.gpu
-                    .render_to_view(&self.scene, &frame.view, format)
+                    .render_to_view(&scene, &frame.view, format)
                     .map_err(|e| e.to_string())?;
             }
             Which::Cpu => {
                 let image = self
                     .soft
-                    .render(&self.scene)
+                    .render(&scene)
                     .map_err(|e| RenderError::from(e).to_string())?;
                 self.presenter
                     .draw_image(self.gpu.context(), &image, &frame)
@@ -713,6 +732,19 @@ impl Viewer {
         if self.title_at.elapsed() >= TITLE_EVERY {
             self.title_at = Instant::now();
             self.window.set_title(&self.title());
+            let backend = match self.backend {
+                Which::Gpu => "GPU",
+                Which::Cpu => "CPU",
+            };
+            let label = shaders::text::Label::new(
+                format!("{backend} {:.1} ms", self.frame_ms),
+                typed_math::Point2::new(8.0, 8.0),
+                2,
+                typed_math::linear_rgba(1.0, 0.95, 0.6, 0.9),
+            );
+            self.hud = Some(Arc::new(
+                shaders::text::label_mesh(&[label]).map_err(|e| e.to_string())?,
+            ));
         }
         Ok(())
     }
