@@ -1,12 +1,14 @@
 //! # shaders
 //!
 //! The contract both backends implement: the [`Scene`] description, meshes
-//! and their generators and OBJ loader, the RGBA8 sRGB [`Image`], textures
-//! with sampler settings, the [`Backend`] trait, and the shading models —
-//! each a WGSL source for the GPU and a Rust implementation over typed-math
-//! for the CPU, sharing one set of `Pod` uniform layouts declared once (see
-//! [`layout`]). The size limits every backend enforces are in one table,
-//! [`limits`].
+//! and their generators and OBJ reader and writer, the RGBA8 sRGB [`Image`],
+//! textures with sampler settings, the [`Backend`] trait, and shader
+//! [`Program`]s written once in Rust over typed-math with [`shader!`]: the
+//! CPU runs the Rust, the GPU the WGSL translated from it at compile time
+//! (start at [`writing_shaders`]). The built-in models ([`shading`]) are
+//! written that way, and so are [`sprites`], [`text`] and [`lines`]. Host and
+//! shader structs are declared once ([`layout`]); the size limits every
+//! backend enforces are in one table, [`limits`].
 //!
 //! A scene is plain data — a camera, lights, and instances of meshes with
 //! materials — validated once and rendered by any [`Backend`]: here the CPU
