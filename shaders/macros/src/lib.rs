@@ -395,11 +395,6 @@ fn function(
         }
     }
     cx.bindings = bindings;
-    if !textures.is_empty() && !is_fragment {
-        // Only fragment stages sample with implicit derivatives; helper
-        // functions receive textures from one.
-        let _ = &textures;
-    }
     let mut params_wgsl = Vec::new();
     for (pat, ty) in &value_params {
         params_wgsl.push(translate::value_param(pat, ty, &mut cx)?);
