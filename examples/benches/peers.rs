@@ -15,12 +15,22 @@
 //! interpolated normal, 8-bit output (linear, without sRGB encoding, which
 //! gives euc the cheaper fragment). Before timing, the euc image is checked
 //! to cover the same pixels as ours (within 1%), so the two draw the same
-//! work. The GPU peers (lavapipe through a minimal wgpu renderer, and
-//! `GpuBackend`) are not in this table yet.
+//! work.
+//!
+//! With `--features gpu`, a second table puts `GpuBackend` beside a minimal
+//! hand-written wgpu renderer of the same scene (`peers_gpu`), both on the
+//! first Vulkan adapter (lavapipe here), each frame rendered, read back and
+//! waited for:
+//!
+//! ```text
+//! cargo bench -p examples --features gpu --bench peers
+//! ```
 
 #[path = "../../soft-raster/benches/common/mod.rs"]
 #[allow(dead_code)]
 mod common;
+#[cfg(feature = "gpu")]
+mod peers_gpu;
 
 use std::time::{Duration, Instant};
 
@@ -235,5 +245,62 @@ fn main() {
             );
         }
     }
+    #[cfg(feature = "gpu")]
+    gpu_table(rounds, samples, quick);
     println!("peers: load after {}", load());
+}
+
+/// `GpuBackend` against the minimal wgpu renderer, render + readback.
+#[cfg(feature = "gpu")]
+fn gpu_table(rounds: usize, samples: usize, quick: bool) {
+    let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (lavapipe)");
+    println!();
+    println!("| cell | minimal wgpu (ms) | GpuBackend (ms) | GpuBackend / minimal |");
+    println!("|---|---:|---:|---:|");
+    let d = common::distance_for(0.87);
+    for (w, h) in [(640u32, 480u32), (1920, 1080)] {
+        for (label, sectors, stacks) in SPHERES {
+            if quick && label != "2k" {
+                continue;
+            }
+            let scene = common::sphere(sectors, stacks, d, w, h);
+            let mut minimal = peers_gpu::MinimalWgpu::new(&scene);
+            let mut bytes = Vec::new();
+            minimal.render(true, &mut bytes);
+            let ours = gpu.render(&scene).expect("render");
+            let clear = scene.clear_color.to_srgb8().to_array();
+            let a = bytes
+                .chunks_exact(4)
+                .filter(|p| p != &[0, 0, 0, 255])
+                .count() as f64;
+            let b = covered(&ours, clear) as f64;
+            assert!(
+                (a - b).abs() <= 0.01 * b,
+                "{w}x{h} {label}: the minimal renderer covers {a} pixels, GpuBackend {b}"
+            );
+            let (mut tm, mut tg) = (Vec::new(), Vec::new());
+            for round in 0..rounds {
+                let mut one = |which: usize| match which {
+                    0 => tm.push(time(|| minimal.render(true, &mut bytes), samples)),
+                    _ => tg.push(time(|| drop(gpu.render(&scene).expect("render")), samples)),
+                };
+                if round % 2 == 0 {
+                    one(0);
+                    one(1);
+                } else {
+                    one(1);
+                    one(0);
+                }
+            }
+            tm.sort();
+            tg.sort();
+            let (m, g) = (tm[tm.len() / 2], tg[tg.len() / 2]);
+            println!(
+                "| {w}×{h}, {label} | {:.2} | {:.2} | {:.2} |",
+                ms(m),
+                ms(g),
+                ms(g) / ms(m)
+            );
+        }
+    }
 }

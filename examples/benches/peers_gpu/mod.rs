@@ -1,0 +1,270 @@
+//! The GPU peer of the `peers` benchmark: a minimal hand-written wgpu
+//! renderer for exactly the benchmark's scene — one pipeline, one Lambert
+//! shader, one uniform block, positions and normals in one vertex buffer,
+//! an sRGB colour target with a depth buffer, and a persistent readback
+//! buffer — what a wgpu user would write for this scene and nothing more.
+
+use gpu_backend::{GpuContext, wgpu};
+use shaders::Scene;
+
+const SHADER: &str = r#"
+struct U { mvp: mat4x4<f32>, to_light: vec4<f32>, albedo: vec4<f32> }
+@group(0) @binding(0) var<uniform> u: U;
+struct VOut { @builtin(position) p: vec4<f32>, @location(0) n: vec3<f32> }
+@vertex fn vs(@location(0) pos: vec3<f32>, @location(1) n: vec3<f32>) -> VOut {
+    return VOut(u.mvp * vec4<f32>(pos, 1.0), n);
+}
+@fragment fn fs(v: VOut) -> @location(0) vec4<f32> {
+    let d = max(dot(normalize(v.n), u.to_light.xyz), 0.0);
+    return vec4<f32>(u.albedo.rgb * (u.albedo.w + d), 1.0);
+}
+"#;
+
+/// The renderer with everything uploaded.
+pub struct MinimalWgpu {
+    ctx: GpuContext,
+    pipeline: wgpu::RenderPipeline,
+    group: wgpu::BindGroup,
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    size: (u32, u32),
+    padded_row: u32,
+}
+
+impl MinimalWgpu {
+    /// Uploads `scene` (one instance, one directional light).
+    pub fn new(scene: &Scene) -> Self {
+        use wgpu::util::DeviceExt;
+        let ctx = GpuContext::new_headless().expect("a Vulkan adapter (lavapipe)");
+        let device = &ctx.device;
+        let frame = scene.frame_uniforms().expect("frame");
+        let inst = scene
+            .instance_uniforms(frame.world_to_clip)
+            .expect("instances")[0];
+        let mesh = &scene.instances[0].mesh;
+        let mut uniform = inst.model_to_clip.to_glam().to_cols_array().to_vec();
+        uniform.extend(frame.lights[0].to_light.to_glam().extend(0.0).to_array());
+        uniform.extend([0.8, 0.3, 0.2, frame.ambient.to_array()[0]]);
+        let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: None,
+            contents: shaders::bytemuck::cast_slice(&uniform),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let interleaved: Vec<f32> = mesh
+            .positions()
+            .iter()
+            .zip(mesh.normals())
+            .flat_map(|(p, n)| {
+                let (p, n) = (p.to_glam(), n.to_glam());
+                [p.x, p.y, p.z, n.x, n.y, n.z]
+            })
+            .collect();
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: None,
+            contents: shaders::bytemuck::cast_slice(&interleaved),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: None,
+            contents: shaders::bytemuck::cast_slice(mesh.indices()),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: None,
+            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: None,
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: ubuf.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: None,
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: None,
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: 24,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &attributes,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                cull_mode: Some(wgpu::Face::Back),
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let (w, h) = (scene.camera.width, scene.camera.height);
+        let target = |format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: None,
+                size: wgpu::Extent3d {
+                    width: w,
+                    height: h,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = target(
+            wgpu::TextureFormat::Rgba8UnormSrgb,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth = target(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let padded_row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: None,
+            size: padded_row as u64 * h as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let color_view = color.create_view(&Default::default());
+        let depth_view = depth.create_view(&Default::default());
+        Self {
+            pipeline,
+            group,
+            vertices,
+            indices,
+            index_count: mesh.indices().len() as u32,
+            color,
+            color_view,
+            depth_view,
+            readback,
+            size: (w, h),
+            padded_row,
+            ctx,
+        }
+    }
+
+    /// Renders one frame and waits for it; with `readback`, copies the
+    /// image back into `out` (RGBA8, rows unpadded).
+    pub fn render(&mut self, readback: bool, out: &mut Vec<u8>) {
+        let (w, h) = self.size;
+        let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: None,
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.color_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                ..Default::default()
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.group, &[]);
+            pass.set_vertex_buffer(0, self.vertices.slice(..));
+            pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..self.index_count, 0, 0..1);
+        }
+        if readback {
+            encoder.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &self.color,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &self.readback,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(self.padded_row),
+                        rows_per_image: Some(h),
+                    },
+                },
+                wgpu::Extent3d {
+                    width: w,
+                    height: h,
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+        let submission = self.ctx.queue.submit([encoder.finish()]);
+        if readback {
+            let slice = self.readback.slice(..);
+            slice.map_async(wgpu::MapMode::Read, |r| r.expect("map"));
+            self.ctx.wait(submission).expect("frame");
+            {
+                let view = slice.get_mapped_range().expect("mapped");
+                out.clear();
+                for row in view.chunks_exact(self.padded_row as usize) {
+                    out.extend_from_slice(&row[..w as usize * 4]);
+                }
+            }
+            self.readback.unmap();
+        } else {
+            self.ctx.wait(submission).expect("frame");
+        }
+    }
+}
