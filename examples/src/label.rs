@@ -1,13 +1,12 @@
-//! Text labels drawn into images, with the 8×8 bitmap font of the
-//! `font8x8` crate (MIT licence; its glyphs are the public-domain IBM VGA
-//! font as transcribed by Marcel Sondaar and Daniel Hepper).
+//! Text labels drawn straight into images (the diff tool's panels), with
+//! the 8×8 bitmap font of [`shaders::text`] (the `font8x8` crate: MIT
+//! licence; its glyphs are the public-domain IBM VGA font as transcribed by
+//! Marcel Sondaar and Daniel Hepper). Text inside a scene goes through the
+//! pipeline instead ([`shaders::text::label_mesh`]).
 
-use font8x8::legacy::BASIC_LEGACY;
 use shaders::Image;
+use shaders::text::{GLYPH, glyph_pixel};
 use typed_math::{Color, Srgba8};
-
-/// Glyph side in font pixels.
-const GLYPH: u32 = 8;
 
 /// Draws `text` (ASCII; other characters as `?`) with its top-left corner
 /// at `(x, y)`, each font pixel `scale × scale` image pixels, in `color` on
@@ -44,22 +43,16 @@ pub fn draw_label(
         }
     }
     for (i, c) in text.chars().enumerate() {
-        let glyph = BASIC_LEGACY[if c.is_ascii() {
-            c as usize
-        } else {
-            '?' as usize
-        }];
         let gx = x + (1 + i as u32 * GLYPH) * scale;
         let gy = y + scale;
-        for (row, bits) in glyph.iter().enumerate() {
+        for row in 0..GLYPH {
             for col in 0..GLYPH {
-                // Bit 0 is the leftmost pixel of the row.
-                if bits & (1 << col) == 0 {
+                if !glyph_pixel(c, col, row) {
                     continue;
                 }
                 for dy in 0..scale {
                     for dx in 0..scale {
-                        let (px, py) = (gx + col * scale + dx, gy + row as u32 * scale + dy);
+                        let (px, py) = (gx + col * scale + dx, gy + row * scale + dy);
                         if let Some(p) = image.pixel_mut(px, py) {
                             *p = color;
                         }

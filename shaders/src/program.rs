@@ -193,8 +193,9 @@ pub trait Program: Send + Sync + 'static {
 }
 
 /// A [`Program`] with its type erased, as a [`Material`](crate::Material)
-/// holds it and the backends drive it: one virtual call per draw for the
-/// vertex stage and one per batch of fragments.
+/// holds it and the backends drive it: one virtual call per batch of
+/// vertices (the CPU backend's are 1024, shaded in parallel) and one per
+/// batch of fragments, never one per vertex or fragment.
 pub trait DynProgram: Send + Sync + 'static {
     /// The `TypeId` of the program type (the GPU backend's cache key).
     fn program_id(&self) -> TypeId;

@@ -76,6 +76,22 @@ impl Label {
     }
 }
 
+/// The code of the glyph drawn for `c`: ASCII as itself, anything else as
+/// `?`.
+pub fn glyph_code(c: char) -> u32 {
+    if c.is_ascii() { c as u32 } else { '?' as u32 }
+}
+
+/// Whether font pixel (`col`, `row`) of the glyph drawn for `c` is set
+/// (`col` from the left, `row` from the top, both below [`GLYPH`]). The one
+/// reading of the font: the atlas and any code that draws glyphs itself
+/// (the `examples` crate's image labels) use it.
+pub fn glyph_pixel(c: char, col: u32, row: u32) -> bool {
+    let rows = BASIC_LEGACY[glyph_code(c) as usize];
+    // Bit 0 is the leftmost pixel of the row.
+    col < GLYPH && row < GLYPH && rows[row as usize] & (1 << col) != 0
+}
+
 /// The font atlas: the 128 ASCII glyphs in a 16 × 8 grid of 8 × 8 cells,
 /// white with the glyph's coverage (0 or 1) in alpha; nearest filtering.
 pub fn font_atlas() -> Result<Texture, ImageError> {
@@ -83,13 +99,12 @@ pub fn font_atlas() -> Result<Texture, ImageError> {
     let clear = Color::<Srgba8>::new(255, 255, 255, 0);
     let mut image = Image::new(w, h, clear)?;
     let pixels = image.pixels_mut();
-    for (code, glyph) in BASIC_LEGACY.iter().enumerate() {
-        let (cx, cy) = (code as u32 % ATLAS_COLUMNS, code as u32 / ATLAS_COLUMNS);
-        for (row, bits) in glyph.iter().enumerate() {
+    for code in 0..ATLAS_COLUMNS * ATLAS_ROWS {
+        let (cx, cy) = (code % ATLAS_COLUMNS, code / ATLAS_COLUMNS);
+        for row in 0..GLYPH {
             for col in 0..GLYPH {
-                // Bit 0 is the leftmost pixel of the row.
-                if bits & (1 << col) != 0 {
-                    let (x, y) = (cx * GLYPH + col, cy * GLYPH + row as u32);
+                if glyph_pixel(char::from(code as u8), col, row) {
+                    let (x, y) = (cx * GLYPH + col, cy * GLYPH + row);
                     pixels[(y * w + x) as usize] = Color::<Srgba8>::new(255, 255, 255, 255);
                 }
             }
@@ -126,7 +141,7 @@ pub fn label_mesh(labels: &[Label]) -> Result<Mesh, MeshError> {
                 (col, line) = (0, line + 1);
                 continue;
             }
-            let code = if c.is_ascii() { c as u32 } else { '?' as u32 };
+            let code = glyph_code(c);
             let (x0, y0) = (origin.x + col as f32 * size, origin.y + line as f32 * size);
             let (u0, v0) = (
                 (code % ATLAS_COLUMNS) as f32 / ATLAS_COLUMNS as f32,
