@@ -2,7 +2,7 @@
 
 use core::marker::PhantomData;
 
-use crate::{Linear, Mat4, NdcOf, Point3, Transform, View};
+use crate::{ClipOf, Linear, Mat4, NdcOf, Point3, Transform, View};
 
 /// A point in the homogeneous clip space of the camera whose view frame is
 /// `V` (x, y in [-w, w], z in [0, w] when visible). Produced only by
@@ -196,6 +196,33 @@ mod sealed {
             `projection.unproject(ndc)`, which includes the divide"
 )]
 pub trait TransformClipPoint<M>: sealed::Sealed {}
+
+/// Never implemented: it exists to explain why an inverse projection
+/// (`Mat4<ClipOf<V>, D>`, from `projection.try_inverse()`) transforms
+/// nothing directly (`inverse * clip`, `inverse * ndc`).
+///
+/// A clip point is homogeneous and an NDC point has lost its `w`; undoing a
+/// projection needs both the divide and the `w`, which [`Mat4::unproject`]
+/// handles. The bound sits on the operand, a type variable while rustc looks
+/// the operator up, so that rustc reports this message instead of a bare
+/// "cannot multiply".
+#[diagnostic::on_unimplemented(
+    message = "`{M}` is an inverse projection: it cannot transform `{Self}` directly",
+    label = "undo the projection with `projection.unproject(ndc)`",
+    note = "from a clip point, divide first: `projection.unproject(clip.perspective_divide()?)`",
+    note = "`unproject` takes NDC and includes the divide by w that a matrix product cannot do"
+)]
+pub trait InverseProjectionOperand<M>: sealed::Sealed {}
+
+impl<V, D, T> Transform<T> for Mat4<ClipOf<V>, D>
+where
+    T: InverseProjectionOperand<Mat4<ClipOf<V>, D>>,
+{
+    type Output = T;
+    fn transform(&self, _: T) -> T {
+        unreachable!("InverseProjectionOperand has no implementations")
+    }
+}
 
 impl<S, D, V> Transform<ClipPointOf<V>> for Mat4<S, D>
 where

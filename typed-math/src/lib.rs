@@ -137,11 +137,11 @@ pub use affine::{
     AFFINE_WEIGHT_TOLERANCE, Affine, Linear, affine_combination, barycentric, centroid, lerp,
 };
 pub use angle::{Angle, degs, rads, turns};
-pub use clip::{ClipPoint, ClipPointOf, TransformClipPoint};
+pub use clip::{ClipPoint, ClipPointOf, InverseProjectionOperand, TransformClipPoint};
 pub use color::{
     AlphaColorSpace, Color, ColorFactor, ColorSpace, ColorTerm, Hsl, LinearColorSpace, LinearRgb,
-    LinearRgba, PremultipliedRgba, SameColorSpace, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb,
-    linear_rgba, srgb, srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
+    LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8, hsl, linear_rgb, linear_rgba, srgb,
+    srgb_decode, srgb_encode, srgb8, srgb8_decode, srgb8_encode, srgba, srgba8,
 };
 pub use dir::Dir3;
 pub use dot::{DotOperand, TangentOperand};
@@ -151,7 +151,9 @@ pub use mat3::Mat3;
 pub use mat4::Mat4;
 pub use normal::Normal3;
 pub use normal_matrix::NormalMatrix;
-pub use point::{Point2, Point3, PointOffset, PointSub, ScalePoint};
+pub use point::{
+    DisplaceByNormal, Point2, Point3, PointMovedBy, PointOffset, PointSub, ScalePoint,
+};
 pub use polar::Polar;
 pub use rigid::Rigid;
 pub use rotation::{EulerOrder, Orientation, Rotation};

@@ -4,7 +4,7 @@ use core::marker::PhantomData;
 use core::ops::{Add, AddAssign, Div, Mul, Sub, SubAssign};
 
 use crate::value::{impl_components, impl_tagged_value};
-use crate::{Affine, Vec2, Vec3};
+use crate::{Affine, Normal3, Vec2, Vec3};
 
 /// A 2D position in frame `F` (pixel positions, texture coordinates, ...).
 #[repr(transparent)]
@@ -42,9 +42,7 @@ mod sealed {
     label = "a point accepts only a vector of its own frame here",
     note = "points cannot be added: subtract two points to get a vector (`p - q`), \
             or add a vector (`p + v`); to average points use `lerp` or `barycentric`",
-    note = "values of different frames never mix: transform one into the other's frame first",
-    note = "a `Normal3` is a surface orientation, not a displacement: to move along it, \
-            add a direction times a distance (`p + n.normalize_or(fallback) * d`)"
+    note = "values of different frames never mix: transform one into the other's frame first"
 )]
 pub trait PointOffset<P>: Copy + sealed::Sealed {
     #[doc(hidden)]
@@ -168,9 +166,7 @@ macro_rules! point_ops {
 #[diagnostic::on_unimplemented(
     message = "cannot subtract `{Self}` from `{P}`",
     label = "only a point or a vector of the same frame can be subtracted here",
-    note = "values of different frames never mix: transform one into the other's frame first",
-    note = "a `Normal3` is a surface orientation, not a displacement: to move along it, \
-            subtract a direction times a distance (`p - n.normalize_or(fallback) * d`)"
+    note = "values of different frames never mix: transform one into the other's frame first"
 )]
 pub trait PointSub<P>: Copy + sealed::Sealed {
     /// `Vec` for point − point, the point type for point − vector.
@@ -181,6 +177,53 @@ pub trait PointSub<P>: Copy + sealed::Sealed {
 
 point_ops!(Point2, Vec2);
 point_ops!(Point3, Vec3);
+
+/// Never implemented: it exists to explain why a normal does not move a
+/// point (`p + n`, `p - n`, `p += n`, `p -= n`), with a headline of its own
+/// rather than the general "cannot add" of [`PointOffset`].
+///
+/// The bound sits on [`PointMovedBy`], a type of its own, because rustc
+/// reports the message of the outermost bound whose self type matches the
+/// failing one's (here that would be [`PointOffset`]'s, keyed on the normal).
+#[diagnostic::on_unimplemented(
+    message = "cannot move the point `{P}` by the normal `{N}`",
+    label = "a normal is a surface orientation, not a displacement",
+    note = "to move along a normal, add a direction times a distance: \
+            `p + n.normalize_or(fallback) * d`",
+    note = "a normal also transforms differently from a vector (by the inverse transpose), \
+            which is why the two are separate types"
+)]
+pub trait DisplaceByNormal<P, N>: sealed::Sealed {}
+
+/// The subject of [`DisplaceByNormal`]'s refusal: moving a `P` by an `N`.
+/// Never constructed.
+pub struct PointMovedBy<P, N>(PhantomData<fn() -> (P, N)>);
+
+impl<P, N> sealed::Sealed for PointMovedBy<P, N> {}
+impl<F> sealed::Sealed for Normal3<F> {}
+
+// A normal is offered as a point offset only so that the refusal reports
+// `DisplaceByNormal`'s message; the bound never holds.
+impl<F, G> PointOffset<Point3<F>> for Normal3<G>
+where
+    PointMovedBy<Point3<F>, Normal3<G>>: DisplaceByNormal<Point3<F>, Normal3<G>>,
+{
+    fn add_to(self, _: Point3<F>) -> Point3<F> {
+        unreachable!("DisplaceByNormal has no implementations")
+    }
+    fn sub_from(self, _: Point3<F>) -> Point3<F> {
+        unreachable!("DisplaceByNormal has no implementations")
+    }
+}
+impl<F, G> PointSub<Point3<F>> for Normal3<G>
+where
+    PointMovedBy<Point3<F>, Normal3<G>>: DisplaceByNormal<Point3<F>, Normal3<G>>,
+{
+    type Output = Point3<F>;
+    fn sub_from_point(self, _: Point3<F>) -> Point3<F> {
+        unreachable!("DisplaceByNormal has no implementations")
+    }
+}
 impl<F> sealed::Sealed for Point2<F> {}
 impl<F> sealed::Sealed for Point3<F> {}
 impl<F> sealed::Sealed for Vec2<F> {}

@@ -24,7 +24,7 @@ mod transfer;
 pub use rgb::{hsl, linear_rgb, linear_rgba, srgb, srgb8, srgba, srgba8};
 pub use space::{
     AlphaColorSpace, ColorSpace, Hsl, LinearColorSpace, LinearRgb, LinearRgba, PremultipliedRgba,
-    SameColorSpace, Srgb, Srgb8, Srgba, Srgba8,
+    Srgb, Srgb8, Srgba, Srgba8,
 };
 pub use transfer::{srgb_decode, srgb_encode, srgb8_decode, srgb8_encode};
 
@@ -176,11 +176,29 @@ impl<S: LinearColorSpace> Color<S> {
 /// same space, when that space is linear.
 ///
 /// Keyed on the right-hand side so that the compiler explains a refused
-/// operation (with the messages of [`LinearColorSpace`] and
-/// [`SameColorSpace`]) instead of only saying that `+` does not apply.
+/// operation instead of only saying that `+` does not apply. The only
+/// implementation is `Color<S>` itself, so a constant whose space is not
+/// written takes the space of the other operand:
+///
+/// ```
+/// use typed_math::{linear_rgb, Color};
+/// let c = linear_rgb(0.25, 0.5, 0.0);
+/// assert_eq!(c + Color::WHITE, linear_rgb(1.25, 1.5, 1.0));
+/// assert_eq!(Color::WHITE - c, linear_rgb(0.75, 0.5, 1.0));
+/// assert_eq!(c * Color::BLACK, Color::BLACK);
+/// ```
+///
+/// Colours of two spaces do not combine:
+///
+/// ```compile_fail
+/// use typed_math::{linear_rgb, srgb};
+/// let _ = linear_rgb(0.5, 0.5, 0.5) + srgb(0.5, 0.5, 0.5);
+/// ```
 #[diagnostic::on_unimplemented(
-    message = "cannot add or subtract `{Self}` to or from `Color<{S}>`",
-    label = "not a colour of the same linear space",
+    message = "cannot combine a `Color<{S}>` with a `{Self}`",
+    label = "expected a `Color<{S}>` here",
+    note = "colours of different spaces never mix implicitly; convert one explicitly first \
+            (`.to_linear()`, `.premultiply()`, `.with_alpha(a)`, `.without_alpha()`)",
     note = "only colours of one linear space add: `LinearRgb`, `LinearRgba` or `PremultipliedRgba`"
 )]
 pub trait ColorTerm<S: ColorSpace>: Copy + operand::Sealed {
@@ -198,14 +216,14 @@ mod operand {
 impl<T: ColorSpace> operand::Sealed for Color<T> {}
 impl operand::Sealed for f32 {}
 
-impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorTerm<S> for Color<T> {
+impl<S: LinearColorSpace> ColorTerm<S> for Color<S> {
     #[inline(always)]
     fn add_to(self, c: Color<S>) -> Color<S> {
-        Color::from_storage(S::add(c.0, T::cast(self.0)))
+        Color::from_storage(S::add(c.0, self.0))
     }
     #[inline(always)]
     fn sub_from(self, c: Color<S>) -> Color<S> {
-        Color::from_storage(S::sub(c.0, T::cast(self.0)))
+        Color::from_storage(S::sub(c.0, self.0))
     }
 }
 
@@ -216,7 +234,8 @@ impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorTerm<S> for Color<T> {
     message = "cannot multiply or divide `Color<{S}>` by `{Self}`",
     label = "not an `f32` or a colour of the same linear space",
     note = "a linear colour scales by an `f32` and multiplies channel-wise with a colour \
-            of its own space"
+            of its own space; convert a colour of another space explicitly first \
+            (`.to_linear()`, `.premultiply()`, `.with_alpha(a)`, `.without_alpha()`)"
 )]
 pub trait ColorFactor<S: ColorSpace>: Copy + operand::Sealed {
     #[doc(hidden)]
@@ -236,14 +255,14 @@ impl<S: LinearColorSpace> ColorFactor<S> for f32 {
     }
 }
 
-impl<S: LinearColorSpace, T: SameColorSpace<S>> ColorFactor<S> for Color<T> {
+impl<S: LinearColorSpace> ColorFactor<S> for Color<S> {
     #[inline(always)]
     fn mul_into(self, c: Color<S>) -> Color<S> {
-        Color::from_storage(S::mul(c.0, T::cast(self.0)))
+        Color::from_storage(S::mul(c.0, self.0))
     }
     #[inline(always)]
     fn div_into(self, c: Color<S>) -> Color<S> {
-        Color::from_storage(S::div(c.0, T::cast(self.0)))
+        Color::from_storage(S::div(c.0, self.0))
     }
 }
 

@@ -84,31 +84,6 @@ pub trait LinearColorSpace: ColorSpace {
     fn div_scalar(a: Self::Storage, s: f32) -> Self::Storage;
 }
 
-/// Implemented by `S` itself only: the right-hand side of colour arithmetic
-/// must be in the same space as the left-hand side.
-///
-/// ```compile_fail
-/// use typed_math::{linear_rgb, srgb};
-/// let _ = linear_rgb(0.5, 0.5, 0.5) + srgb(0.5, 0.5, 0.5);
-/// ```
-#[diagnostic::on_unimplemented(
-    message = "cannot combine a `Color<{S}>` with a `Color<{Self}>`",
-    label = "expected a `Color<{S}>` here",
-    note = "colours of different spaces never mix implicitly; convert one explicitly first \
-            (`.to_linear()`, `.premultiply()`, `.with_alpha(a)`, `.without_alpha()`)"
-)]
-pub trait SameColorSpace<S: ColorSpace>: ColorSpace {
-    #[doc(hidden)]
-    fn cast(s: Self::Storage) -> S::Storage;
-}
-
-impl<S: ColorSpace> SameColorSpace<S> for S {
-    #[inline(always)]
-    fn cast(s: S::Storage) -> S::Storage {
-        s
-    }
-}
-
 /// A colour space with an alpha channel (coverage): the spaces that have a
 /// [`Color::TRANSPARENT`](crate::Color::TRANSPARENT).
 #[diagnostic::on_unimplemented(

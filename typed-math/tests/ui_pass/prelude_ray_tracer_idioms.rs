@@ -15,4 +15,10 @@ fn main() {
     let background: Color<LinearRgb> = Color::BLACK;
     let white: Color<LinearRgb> = Color::WHITE;
     let _lit = background + white * 0.5;
+    // In arithmetic the other operand's space is enough.
+    let tint = Color::<LinearRgb>::new(0.2, 0.4, 0.8);
+    let _brighter = tint + Color::WHITE;
+    let _inverted = Color::WHITE - tint;
+    let _half = tint + Color::WHITE * 0.5;
+    let _masked = tint * Color::BLACK;
 }
