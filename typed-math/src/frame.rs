@@ -62,10 +62,9 @@ frame! {
     /// The view frame of the default camera. Another camera (a light's
     /// shadow view, a second viewport) declares its own view frame with
     /// [`frame!`](crate::frame) and gets its own clip space
-    /// [`ClipOf<V>`] and NDC [`NdcOf<V>`], so two cameras' values never mix.
+    /// [`ClipOf<V>`], NDC [`NdcOf<V>`] and framebuffer space [`ScreenOf<V>`],
+    /// so two cameras' values never mix.
     pub struct View;
-    /// Framebuffer space: pixels, origin top-left, +y down, z = depth.
-    pub struct Screen;
 }
 
 /// Homogeneous clip space of the camera whose view frame is `V` (x, y in
@@ -83,6 +82,18 @@ pub struct ClipOf<V>(core::marker::PhantomData<fn() -> V>);
 /// Never instantiated: a type-level tag only.
 pub struct NdcOf<V>(core::marker::PhantomData<fn() -> V>);
 
+/// Framebuffer space of the camera whose view frame is `V`: pixels, origin
+/// top-left, +y down, z = depth. A shadow map's texels and the screen's
+/// pixels are both "pixels", of different cameras, and do not mix. A
+/// viewport `Mat4<NdcOf<V>, ScreenOf<V>>` comes from
+/// [`Mat4::camera_viewport`](crate::Mat4::camera_viewport).
+///
+/// Never instantiated: a type-level tag only.
+pub struct ScreenOf<V>(core::marker::PhantomData<fn() -> V>);
+
+/// Framebuffer space of the default camera ([`View`]).
+pub type Screen = ScreenOf<View>;
+
 /// Clip space of the default camera ([`View`]).
 pub type Clip = ClipOf<View>;
 
@@ -96,3 +107,7 @@ impl<V: Frame> Frame for NdcOf<V> {
     const NAME: &'static str = "Ndc";
 }
 impl<V: Frame> AffineFrame for NdcOf<V> {}
+impl<V: Frame> Frame for ScreenOf<V> {
+    const NAME: &'static str = "Screen";
+}
+impl<V: Frame> AffineFrame for ScreenOf<V> {}

@@ -145,7 +145,9 @@ pub use color::{
 };
 pub use dir::Dir3;
 pub use dot::{DotOperand, TangentOperand};
-pub use frame::{AffineFrame, Clip, ClipOf, Frame, Model, Ndc, NdcOf, Screen, View, World};
+pub use frame::{
+    AffineFrame, Clip, ClipOf, Frame, Model, Ndc, NdcOf, Screen, ScreenOf, View, World,
+};
 pub use gpu::GpuField;
 pub use mat3::Mat3;
 pub use mat4::Mat4;
@@ -177,8 +179,8 @@ pub mod prelude {
     pub use crate::{
         Affine, AffineFrame, Angle, Clip, ClipOf, ClipPoint, ClipPointOf, Dir3, EulerOrder, Frame,
         Linear, Mat3, Mat4, Model, Ndc, NdcOf, Normal3, NormalMatrix, Orientation, Point2, Point3,
-        Polar, Rigid, Rotation, Screen, Spherical, Transform, Vec2, Vec3, View, World, barycentric,
-        centroid, degs, lerp, rads, turns,
+        Polar, Rigid, Rotation, Screen, ScreenOf, Spherical, Transform, Vec2, Vec3, View, World,
+        barycentric, centroid, degs, lerp, rads, turns,
     };
     pub use crate::{
         Color, Hsl, LinearRgb, LinearRgba, PremultipliedRgba, Srgb, Srgb8, Srgba, Srgba8,

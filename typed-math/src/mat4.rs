@@ -5,7 +5,7 @@ use core::marker::PhantomData;
 use crate::transform::impl_tagged_matrix;
 use crate::{
     AffineFrame, Angle, Clip, ClipOf, ClipPointOf, Dir3, Mat3, Ndc, NdcOf, NormalMatrix, Point3,
-    Screen, Transform, Vec3, View,
+    Screen, ScreenOf, Transform, Vec3, View,
 };
 
 /// A transform from frame `S` to frame `D`, stored as a column-major 4×4
@@ -372,7 +372,8 @@ impl<S: AffineFrame, V> Mat4<S, ClipOf<V>> {
 impl Mat4<Ndc, Screen> {
     /// The viewport transform of a `width × height` framebuffer:
     /// `x = (ndc.x + 1) / 2 · width`, `y = (1 − ndc.y) / 2 · height`,
-    /// `z = ndc.z`, with the origin at the top-left corner.
+    /// `z = ndc.z`, with the origin at the top-left corner. For the default
+    /// camera; [`camera_viewport`](Mat4::camera_viewport) for another.
     ///
     /// ```
     /// use typed_math::{Mat4, Point3};
@@ -382,12 +383,35 @@ impl Mat4<Ndc, Screen> {
     /// ```
     #[inline]
     pub fn viewport(width: f32, height: f32) -> Self {
-        Self::viewport_at(0.0, 0.0, width, height)
+        Self::camera_viewport(width, height)
     }
     /// The viewport transform of the `width × height` rectangle whose
     /// top-left corner is at `(x, y)` pixels.
     #[inline]
     pub fn viewport_at(x: f32, y: f32, width: f32, height: f32) -> Self {
+        Self::camera_viewport_at(x, y, width, height)
+    }
+}
+
+impl<V> Mat4<NdcOf<V>, ScreenOf<V>> {
+    /// [`viewport`](Mat4::viewport) for the camera whose view frame is `V`
+    /// (a shadow map's texels, a second viewport): its pixels are
+    /// `Point3<ScreenOf<V>>` and do not mix with the main camera's.
+    ///
+    /// ```
+    /// use typed_math::{frame, Mat4, NdcOf, Point3, ScreenOf};
+    /// frame!(pub struct LightView;);
+    /// let texels = Mat4::<NdcOf<LightView>, ScreenOf<LightView>>::camera_viewport(1024.0, 1024.0);
+    /// let centre: Point3<ScreenOf<LightView>> = texels * Point3::new(0.0, 0.0, 0.5);
+    /// assert_eq!(centre, Point3::new(512.0, 512.0, 0.5));
+    /// ```
+    #[inline]
+    pub fn camera_viewport(width: f32, height: f32) -> Self {
+        Self::camera_viewport_at(0.0, 0.0, width, height)
+    }
+    /// [`viewport_at`](Mat4::viewport_at) for the camera whose view frame is `V`.
+    #[inline]
+    pub fn camera_viewport_at(x: f32, y: f32, width: f32, height: f32) -> Self {
         let (hw, hh) = (0.5 * width, 0.5 * height);
         Self::from_glam(glam::Mat4::from_cols(
             glam::Vec4::new(hw, 0.0, 0.0, 0.0),

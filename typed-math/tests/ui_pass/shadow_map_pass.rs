@@ -1,7 +1,7 @@
 // A shadow-map pass: the light is a camera with its own view frame, so its
 // view, clip and NDC values are typed apart from the main camera's, with no
 // `retag` anywhere.
-use typed_math::{ClipPointOf, Mat4, NdcOf, Point3, Vec3, World, degs, frame};
+use typed_math::{ClipPointOf, Mat4, NdcOf, Point3, ScreenOf, Vec3, World, degs, frame};
 
 frame!(
     /// The light's camera space.
@@ -33,6 +33,10 @@ fn main() {
     let seen = (camera * p).perspective_divide().unwrap();
     let shadow = shadow_coords(light, p).unwrap();
     assert!(seen.x().abs() <= 1.0 && shadow.x().abs() <= 1.0);
+    // The shadow map's texel, in the light's own framebuffer space.
+    let texel: Point3<ScreenOf<LightView>> = Mat4::camera_viewport(1024.0, 1024.0) * shadow;
+    let pixel = Mat4::viewport(1920.0, 1080.0) * seen;
+    assert!(texel.x() <= 1024.0 && pixel.x() <= 1920.0);
     // Back from the shadow map to the world, through the light's own
     // inverse projection.
     let back = light_proj.unproject(shadow).unwrap();
