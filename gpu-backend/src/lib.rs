@@ -5,7 +5,7 @@
 //! into [`shaders::Image`], one cached pipeline per shader program
 //! ([`shaders::DynProgram`], built-in or user-written) and fixed-function
 //! state, meshes and textures uploaded once and reused across frames, and
-//! uniforms straight from the typed `Pod` structs of `shaders`.
+//! uniforms straight from the typed plain-bits structs of `shaders`.
 //!
 //! Bindings follow [`shaders::program::assemble_wgsl`]: group 0 the frame
 //! block; group 1 the instance block and the material block (every program

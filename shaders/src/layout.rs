@@ -16,6 +16,32 @@ use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Normal3, NormalMatrix, Poin
 /// shared struct may hold.
 pub use typed_math::GpuField;
 
+/// `T` from exactly `size_of::<T>()` bytes at any alignment, `None` for
+/// another length: how the CPU backend reads a material block or a
+/// varying block back into the program's own struct type.
+///
+/// Crate-private on purpose: bytemuck has no bytes-to-`T` path for
+/// `GpuField` types (that is what keeps them from retagging), and this is
+/// used only where the type is the program's own declaration.
+pub(crate) fn read_plain<T: GpuField>(bytes: &[u8]) -> Option<T> {
+    if bytes.len() != core::mem::size_of::<T>() {
+        return None;
+    }
+    let mut value = T::zeroed();
+    // SAFETY: `value` is a live, exclusively borrowed `T` of exactly
+    // `bytes.len()` bytes, and `bytes` cannot overlap it. `GpuField`
+    // promises that every bit pattern of `T` is a valid value and that `T`
+    // has no padding, so any bytes written over it leave a valid `T`.
+    unsafe {
+        core::ptr::copy_nonoverlapping(
+            bytes.as_ptr(),
+            (&mut value as *mut T).cast::<u8>(),
+            bytes.len(),
+        );
+    }
+    Some(value)
+}
+
 /// A Rust type with a known WGSL spelling and an identical memory layout
 /// when placed at a correctly aligned offset.
 ///
@@ -237,15 +263,32 @@ pub trait WgslStruct: WgslType {
     }
 }
 
-/// Declares a uniform struct shared with WGSL: a `#[repr(C)]`, `Pod` Rust
-/// struct plus its [`WgslStruct`] declaration. Padding must be explicit
-/// (the macro refuses implicit padding at compile time); the naga layout
-/// test checks the rest.
+/// Declares a uniform struct shared with WGSL: a `#[repr(C)]` Rust struct
+/// of plain bits plus its [`WgslStruct`] declaration. Padding must be
+/// explicit (the macro refuses implicit padding at compile time); the naga
+/// layout test checks the rest.
 ///
-/// The struct is declared `Pod` by hand, because typed-math's tagged values
-/// are only [`GpuField`] (plain bits, but not `Pod`, so that bytemuck cannot
-/// retag them). The macro checks at compile time that every field is a
-/// `GpuField` and that the fields fill the struct without padding.
+/// The struct is [`GpuField`] (checked at compile time: every field is a
+/// `GpuField` and the fields fill the struct without padding), so it can be
+/// uploaded (`bytemuck::bytes_of`), zeroed, and nested in other such
+/// structs. It is not `Pod`, like the typed-math values it holds: bytemuck
+/// can view it as bytes but cannot produce it from bytes, so two structs of
+/// the same layout do not cast into each other (which would retag every
+/// field):
+///
+/// ```compile_fail
+/// use typed_math::{Model, Point3, World};
+/// shaders::wgsl_struct! {
+///     /// A light in world space.
+///     pub struct WorldLight { pub position: Point3<World>, pub intensity: f32 }
+/// }
+/// shaders::wgsl_struct! {
+///     /// The same layout in model space.
+///     pub struct ModelLight { pub position: Point3<Model>, pub intensity: f32 }
+/// }
+/// let light = WorldLight { position: Point3::ORIGIN, intensity: 1.0 };
+/// let _retagged: ModelLight = bytemuck::cast(light);
+/// ```
 ///
 /// ```compile_fail
 /// shaders::wgsl_struct! {
@@ -330,9 +373,13 @@ macro_rules! __wgsl_struct {
         // SAFETY: `#[repr(C)]`, every field is `GpuField` (checked above:
         // `Copy + 'static`, no padding, every bit pattern valid, no interior
         // mutability), and the field sizes add up to the struct's size
-        // (asserted above), so the struct has no padding either: all of
-        // `Pod`'s requirements hold.
-        unsafe impl $crate::bytemuck::Pod for $name {}
+        // (asserted above), so the struct has no padding either: it has no
+        // uninitialized bytes, and every requirement of `GpuField` holds.
+        // Deliberately not `Pod`: `bytemuck::cast` between two structs of
+        // the same layout would retag every field (see `GpuField`).
+        unsafe impl $crate::bytemuck::NoUninit for $name {}
+        // SAFETY: as above.
+        unsafe impl $crate::layout::GpuField for $name {}
 
         impl $crate::layout::WgslType for $name {
             const ALIGN: usize = {

@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
 
-use crate::layout::{WgslMember, WgslStruct, WgslType};
+use crate::layout::{GpuField, WgslMember, WgslStruct, WgslType, read_plain};
 use crate::texture::Texture;
 use crate::uniforms::{
     FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
@@ -53,15 +53,19 @@ pub struct FragmentInput {
     pub front_facing: bool,
 }
 
-/// The material uniform block of a program: a `Pod` struct with a WGSL
+/// The material uniform block of a program: a plain-bits struct with a WGSL
 /// declaration (see [`wgsl_struct!`](crate::wgsl_struct)), or [`NoParams`].
-pub trait Params: WgslStruct + bytemuck::Pod + Send + Sync {}
-impl<T: WgslStruct + bytemuck::Pod + Send + Sync> Params for T {}
+pub trait Params: WgslStruct + GpuField + bytemuck::NoUninit + Send + Sync {}
+impl<T: WgslStruct + GpuField + bytemuck::NoUninit + Send + Sync> Params for T {}
 
 /// The parameter block of a program that has none: it binds nothing.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct NoParams;
+
+// SAFETY: `NoParams` is `Pod` (a zero-sized `#[repr(C)]` struct), which is
+// exactly the promise `GpuField` makes.
+unsafe impl GpuField for NoParams {}
 
 impl WgslType for NoParams {
     const ALIGN: usize = 16;
@@ -84,7 +88,7 @@ impl WgslStruct for NoParams {
 /// across each triangle. Declare them with [`varyings!`](crate::varyings):
 /// every field is an interpolable typed-math value (points, vectors,
 /// normals, linear colours, `f32`), at most [`MAX_VARYING_FLOATS`] lanes.
-pub trait Varyings: WgslStruct + bytemuck::Pod + Send + Sync {
+pub trait Varyings: WgslStruct + GpuField + bytemuck::NoUninit + Send + Sync {
     /// The value with its lanes in a block (the rest zero).
     #[inline(always)]
     fn to_block(&self) -> VaryingBlock {
@@ -96,7 +100,12 @@ pub trait Varyings: WgslStruct + bytemuck::Pod + Send + Sync {
     /// The value whose lanes `block` holds.
     #[inline(always)]
     fn from_block(block: &VaryingBlock) -> Self {
-        bytemuck::pod_read_unaligned(&bytemuck::bytes_of(block)[..size_of::<Self>()])
+        // `varyings!` checks that the struct fits the block, so the read
+        // always succeeds; a zeroed value is the fallback, not a panic.
+        bytemuck::bytes_of(block)
+            .get(..size_of::<Self>())
+            .and_then(read_plain)
+            .unwrap_or_else(bytemuck::Zeroable::zeroed)
     }
 }
 
@@ -244,14 +253,9 @@ impl<P: Program> Erased<P> {
 }
 
 fn read_params<P: Program>(bytes: &[u8]) -> P::Params {
-    let size = size_of::<P::Params>();
-    if bytes.len() == size {
-        bytemuck::pod_read_unaligned(bytes)
-    } else {
-        // A `Material` always stores exactly `size` bytes; anything else is
-        // a zeroed block rather than a panic.
-        bytemuck::Zeroable::zeroed()
-    }
+    // A `Material` always stores exactly the block's size; anything else is
+    // a zeroed block rather than a panic.
+    read_plain(bytes).unwrap_or_else(bytemuck::Zeroable::zeroed)
 }
 
 impl<P: Program> DynProgram for Erased<P> {
@@ -431,7 +435,7 @@ impl<F: 'static> Interpolable for typed_math::Normal3<F> {}
 impl Interpolable for Color<typed_math::LinearRgb> {}
 impl Interpolable for Color<LinearRgba> {}
 
-/// Declares the varyings of a program: a `#[repr(C)]`, `Pod` struct with
+/// Declares the varyings of a program: a `#[repr(C)]` plain-bits struct with
 /// its WGSL declaration and a [`Varyings`] implementation. Every field must
 /// be [`Interpolable`], and all of them together at most
 /// [`MAX_VARYING_FLOATS`] lanes; both are checked at compile time.

@@ -623,7 +623,11 @@ fn frame_uniforms_with_no_and_with_max_lights() {
     s.lights.clear();
     let f = s.frame_uniforms().unwrap();
     assert_eq!(f.light_count, 0);
-    assert!(bytemuck::bytes_of(&f.lights).iter().all(|&b| b == 0));
+    assert!(
+        bytemuck::cast_slice::<_, u8>(&f.lights)
+            .iter()
+            .all(|&b| b == 0)
+    );
 
     s.lights = (0..MAX_LIGHTS)
         .map(|i| Light::Point {

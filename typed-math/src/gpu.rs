@@ -14,7 +14,8 @@
 //!   conversion between glam and one tagged type the caller names
 //!   (`Point3::<Model>::slice_from_glam`, `wrap_slice`, `peel_slice`), which
 //!   cannot change the tag by itself;
-//! - [`GpuField`]: the promise that lets a GPU struct made of them be `Pod`.
+//! - [`GpuField`]: the plain-bits promise that GPU structs made of them
+//!   inherit (without becoming `Pod` themselves).
 //!
 //! ```compile_fail
 //! use typed_math::{Model, Point3, World};
@@ -33,24 +34,61 @@
 
 /// A type whose every bit pattern is a valid value, with no padding, no
 /// uninitialized bytes and no interior mutability — what
-/// [`bytemuck::Pod`] promises — implemented by every `Pod` type and by
-/// the tagged values of this crate, which are deliberately not `Pod` (see
-/// the module docs: `Pod` would let `bytemuck::cast` retag them).
+/// [`bytemuck::Pod`] promises — implemented by the scalar and glam types,
+/// by arrays of `GpuField`s, and by the tagged values of this crate, which
+/// are deliberately not `Pod` (see the module docs: `Pod` would let
+/// `bytemuck::cast` retag them).
 ///
 /// A `#[repr(C)]` struct whose fields are all `GpuField` and which has no
-/// padding may soundly be declared `Pod` by hand; the `shaders` crate's
-/// `wgsl_struct!` does exactly that, checking both conditions at compile
-/// time. Such a struct can then be cast to another struct of the same
-/// layout: the tags of its fields are part of its declaration, so a GPU
-/// struct should be declared once, with the frames its shader expects.
+/// padding is `GpuField` itself; the `shaders` crate's `wgsl_struct!`
+/// declares exactly that, checking both conditions at compile time, and
+/// keeps the struct non-`Pod` too, so two GPU structs of the same layout
+/// (say, one with `Point3<World>` fields and one with `Point3<Model>`) do
+/// not cast into each other.
 ///
 /// # Safety
 ///
 /// Implementors must satisfy every requirement of [`bytemuck::Pod`]
 /// (except being `Pod`): `Copy + 'static`, no padding bytes, every bit
 /// pattern a valid value, no interior mutability, and a layout fixed by
-/// `#[repr(C)]` or `#[repr(transparent)]`.
-pub unsafe trait GpuField: bytemuck::NoUninit + bytemuck::Zeroable {}
+/// `#[repr(C)]` or `#[repr(transparent)]`. (Not a subtrait of
+/// [`bytemuck::NoUninit`], which bytemuck gives arrays only of `Pod`
+/// elements; the tagged values and `wgsl_struct!` structs implement
+/// `NoUninit` themselves.)
+pub unsafe trait GpuField: Copy + bytemuck::Zeroable + 'static {}
 
-// SAFETY: `Pod` is exactly the promise `GpuField` makes.
-unsafe impl<T: bytemuck::Pod> GpuField for T {}
+/// Implements [`GpuField`] for `Pod` types (no blanket impl over `Pod`, so
+/// that a struct of `GpuField`s can be `GpuField` without being `Pod`, and
+/// arrays of such structs can be too).
+macro_rules! gpu_field_for_pod {
+    ($($ty:ty),* $(,)?) => {$(
+        // SAFETY: the type is `Pod`, which is exactly the promise `GpuField`
+        // makes.
+        unsafe impl GpuField for $ty {}
+    )*};
+}
+
+gpu_field_for_pod!(
+    u8,
+    i8,
+    u16,
+    i16,
+    u32,
+    i32,
+    u64,
+    i64,
+    f32,
+    f64,
+    glam::Vec2,
+    glam::Vec3,
+    glam::Vec4,
+    glam::Mat2,
+    glam::Mat3,
+    glam::Mat4,
+    glam::Quat,
+);
+
+// SAFETY: an array of `GpuField`s has no padding between its elements (the
+// stride of `T` is its size), every bit pattern of every element is valid,
+// and arrays are `Copy + 'static` with a fixed layout when `T` is.
+unsafe impl<T: GpuField, const N: usize> GpuField for [T; N] {}
