@@ -195,6 +195,93 @@ fn rigid_chain_glam(motions: &[GlamRigid]) -> GlamRigid {
     )
 }
 
+// (e) Ray–triangle: Möller–Trumbore over 256k (ray, triangle) pairs, about
+// half of them hits. The glam twin does the textbook version with the same
+// culling, parallel test, range checks and unit normal; the typed one is
+// `Ray::intersect_triangle`, which also rescales each triangle so that it
+// hits at any scale (issue 11's numerics) — the ratio is that price.
+
+/// Number of (ray, triangle) pairs in kernel (e).
+const TRIANGLES: usize = 1 << 18;
+
+fn input_triangles(rng: &mut Lcg) -> (Vec<[GVec3; 3]>, Vec<(GVec3, GVec3)>) {
+    let mut triangles = Vec::with_capacity(TRIANGLES);
+    let mut rays = Vec::with_capacity(TRIANGLES);
+    for _ in 0..TRIANGLES {
+        let a = rng.vec3();
+        let tri = [a, a + 0.5 * rng.vec3(), a + 0.5 * rng.vec3()];
+        // Aim at a point near the triangle's centroid, from outside.
+        let target = (tri[0] + tri[1] + tri[2]) / 3.0 + 0.2 * rng.vec3();
+        let origin = 4.0 * rng.vec3() + GVec3::new(0.0, 0.0, 6.0);
+        triangles.push(tri);
+        rays.push((origin, (target - origin).normalize()));
+    }
+    (triangles, rays)
+}
+
+#[inline(never)]
+fn ray_triangle_typed(rays: &[Ray<World>], triangles: &[Triangle<World>], out: &mut [GVec3]) {
+    for ((ray, tri), o) in rays.iter().zip(triangles).zip(out.iter_mut()) {
+        *o = match ray.intersect_triangle(tri, Culling::DoubleSided) {
+            Some(h) => GVec3::new(h.hit.t, h.u, h.v),
+            None => CULLED,
+        };
+    }
+}
+
+#[inline(never)]
+fn ray_triangle_glam(rays: &[(GVec3, GVec3)], triangles: &[[GVec3; 3]], out: &mut [GVec3]) {
+    for ((&(origin, d), tri), o) in rays.iter().zip(triangles).zip(out.iter_mut()) {
+        *o = (|| {
+            let (e1, e2) = (tri[1] - tri[0], tri[2] - tri[0]);
+            let n = e1.cross(e2);
+            let p = d.cross(e2);
+            let det = e1.dot(p);
+            if det.abs() <= 1e-7 * n.length() {
+                return None;
+            }
+            let inv = 1.0 / det;
+            let s = origin - tri[0];
+            let u = s.dot(p) * inv;
+            if !(0.0..=1.0).contains(&u) {
+                return None;
+            }
+            let q = s.cross(e1);
+            let v = d.dot(q) * inv;
+            if !(v >= 0.0 && u + v <= 1.0) {
+                return None;
+            }
+            let t = e2.dot(q) * inv;
+            if !(t >= 0.0 && t.is_finite()) {
+                return None;
+            }
+            // The hit's unit normal, as the typed version computes it.
+            let _normal = n.try_normalize()?;
+            Some(GVec3::new(t, u, v))
+        })()
+        .unwrap_or(CULLED);
+    }
+}
+
+// (f) A rotation applied to 1M unit directions. The typed `Rotation * Dir3`
+// renormalizes (one multiply-add per lane), so that a direction rotated a
+// million times stays unit; the glam twin is `Quat * Vec3`. The ratio is
+// that price.
+
+#[inline(never)]
+fn rotate_dir_typed(r: &Rotation<Model>, src: &[GVec3], dst: &mut [GVec3]) {
+    for (d, o) in src.iter().zip(dst.iter_mut()) {
+        *o = (*r * Dir3::<Model>::new_unchecked(Vec3::from_glam(*d))).to_glam();
+    }
+}
+
+#[inline(never)]
+fn rotate_dir_glam(q: &Quat, src: &[GVec3], dst: &mut [GVec3]) {
+    for (d, o) in src.iter().zip(dst.iter_mut()) {
+        *o = *q * *d;
+    }
+}
+
 // ---------------------------------------------------------------------------
 // Fixtures shared by the criterion groups and the interleaved pass.
 
@@ -207,6 +294,12 @@ struct Fixtures {
     out: Vec<GVec3>,
     mats: Vec<glam::Mat4>,
     motions: Vec<GlamRigid>,
+    triangles: Vec<[GVec3; 3]>,
+    rays: Vec<(GVec3, GVec3)>,
+    typed_triangles: Vec<Triangle<World>>,
+    typed_rays: Vec<Ray<World>>,
+    rotation: Quat,
+    dirs: Vec<GVec3>,
 }
 
 impl Fixtures {
@@ -241,7 +334,40 @@ impl Fixtures {
                 }
             })
             .collect();
+        let (triangles, rays) = input_triangles(&mut rng);
+        let typed_triangles = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(Point3::from_glam);
+                Triangle::new(a, b, c)
+            })
+            .collect();
+        let typed_rays = rays
+            .iter()
+            .map(|&(o, d)| Ray::new(Point3::from_glam(o), Dir3::new(Vec3::from_glam(d)).unwrap()))
+            .collect();
+        // Unit directions, exactly as `Dir3` stores them.
+        let dirs = input_normals(&mut rng)
+            .iter()
+            .map(|&n| {
+                Dir3::<Model>::new(Vec3::from_glam(n))
+                    .unwrap_or(Dir3::Y)
+                    .to_glam()
+            })
+            .collect();
+        let rotation = Rotation::<Model>::from_glam(Quat::from_axis_angle(
+            GVec3::new(0.3, 0.8, -0.5).normalize(),
+            0.7,
+        ))
+        .unwrap()
+        .to_glam();
         Fixtures {
+            triangles,
+            rays,
+            typed_triangles,
+            typed_rays,
+            rotation,
+            dirs,
             mvp: model.then(view).then(proj),
             viewport: Mat4::viewport(1920.0, 1080.0),
             normal_matrix: model.normal_matrix().unwrap(),
@@ -277,14 +403,18 @@ enum Kernel {
     Normals,
     MatChain,
     RigidChain,
+    RayTriangle,
+    RotateDir,
 }
 
 impl Kernel {
-    const ALL: [Kernel; 4] = [
+    const ALL: [Kernel; 6] = [
         Kernel::Project,
         Kernel::Normals,
         Kernel::MatChain,
         Kernel::RigidChain,
+        Kernel::RayTriangle,
+        Kernel::RotateDir,
     ];
 
     fn group(self) -> &'static str {
@@ -293,13 +423,16 @@ impl Kernel {
             Kernel::Normals => "normal_matrix_normalize_1M",
             Kernel::MatChain => "mat4_then_chain_1000",
             Kernel::RigidChain => "rigid_then_chain_1000",
+            Kernel::RayTriangle => "ray_triangle_256k",
+            Kernel::RotateDir => "rotation_times_dir3_1M",
         }
     }
 
     fn elements(self) -> u64 {
         match self {
-            Kernel::Project | Kernel::Normals => N as u64,
+            Kernel::Project | Kernel::Normals | Kernel::RotateDir => N as u64,
             Kernel::MatChain | Kernel::RigidChain => CHAIN as u64,
+            Kernel::RayTriangle => TRIANGLES as u64,
         }
     }
 
@@ -341,6 +474,25 @@ impl Kernel {
             (Kernel::RigidChain, false) => {
                 black_box(rigid_chain_glam(black_box(&fx.motions)));
             }
+            (Kernel::RayTriangle, true) => ray_triangle_typed(
+                black_box(&fx.typed_rays),
+                black_box(&fx.typed_triangles),
+                &mut fx.out,
+            ),
+            (Kernel::RayTriangle, false) => {
+                ray_triangle_glam(black_box(&fx.rays), black_box(&fx.triangles), &mut fx.out)
+            }
+            (Kernel::RotateDir, true) => rotate_dir_typed(
+                black_box(&Rotation::from_glam(fx.rotation).unwrap()),
+                // `Dir3` has no zero-copy view of glam (a raw `Vec3` is no
+                // direction): the kernel wraps each unit input with
+                // `new_unchecked`, which is free in release builds.
+                black_box(&fx.dirs),
+                &mut fx.out,
+            ),
+            (Kernel::RotateDir, false) => {
+                rotate_dir_glam(black_box(&fx.rotation), black_box(&fx.dirs), &mut fx.out)
+            }
         }
         black_box(&mut fx.out);
     }
@@ -357,6 +509,18 @@ fn check_equal_results(fx: &mut Fixtures, motions: &[Rigid<Model, Model>]) {
             .zip(&fx.out)
             .all(|(a, b)| a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits));
         assert!(same, "{kernel:?}: typed and glam results differ");
+    }
+    // Ray–triangle: the typed version rescales the triangle for robustness
+    // at any size, so the hits agree to rounding, not bit for bit.
+    for kernel in [Kernel::RayTriangle, Kernel::RotateDir] {
+        kernel.run(true, fx, motions);
+        let typed = fx.out.clone();
+        kernel.run(false, fx, motions);
+        let close = typed
+            .iter()
+            .zip(&fx.out)
+            .all(|(a, b)| a.abs_diff_eq(*b, 1e-4 * a.abs().max_element().max(1.0)));
+        assert!(close, "{kernel:?}: typed and glam results differ");
     }
     let typed = mat_chain_typed(fx.typed_mats()).to_glam();
     assert_eq!(typed, mat_chain_glam(&fx.mats), "Mat4 chains differ");
@@ -397,7 +561,7 @@ fn interleaved(rounds: usize) {
     for kernel in Kernel::ALL {
         // Batch the short kernels so one sample is ~1 ms.
         let reps = match kernel {
-            Kernel::Project | Kernel::Normals => 1,
+            Kernel::Project | Kernel::Normals | Kernel::RayTriangle | Kernel::RotateDir => 1,
             Kernel::MatChain | Kernel::RigidChain => 100,
         };
         let time = |typed: bool, fx: &mut Fixtures| {

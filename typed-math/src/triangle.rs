@@ -100,8 +100,11 @@ impl<F> Triangle<F> {
     }
 
     /// The slow path of [`frame`](Self::frame), for edges whose squared
-    /// lengths leave the normal range of `f32`.
-    #[cold]
+    /// lengths leave the normal range of `f32`. Inlined rather than a
+    /// `#[cold]` call: the call alone cost ray–triangle 2.3× the time of a
+    /// plain glam Möller–Trumbore, inlined 1.2–1.3× (`zero_cost` bench,
+    /// `ray_triangle_256k`).
+    #[inline(always)]
     fn frame_rescaled(e1: Vec3<F>, e2: Vec3<F>) -> Option<TriangleFrame<F>> {
         if !(e1.is_finite() && e2.is_finite()) {
             return None;
