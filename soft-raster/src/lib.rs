@@ -18,6 +18,7 @@
 
 pub mod backend;
 mod clip;
+mod depth_plane;
 mod error;
 mod line;
 mod merge;
@@ -27,6 +28,7 @@ mod setup;
 pub mod state;
 mod stats;
 mod target;
+mod viewport;
 
 pub use backend::SoftBackend;
 pub use error::DrawError;

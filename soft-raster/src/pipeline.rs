@@ -7,16 +7,17 @@ use std::sync::{Mutex, TryLockError};
 
 use rayon::prelude::*;
 use shaders::FragmentInput;
-use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
+use typed_math::{Affine, ClipPoint, Color, LinearRgba};
 
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
-use crate::setup::{Projected, Rejected, TriSetup, guard_band, project, setup, setup_projected};
+use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
 use crate::target::{TILE, Target};
+use crate::viewport::Viewport;
 
 /// Triangles per setup task; the number of tasks is independent of the
 /// triangle count only up to [`MAX_CHUNKS`].
@@ -508,7 +509,7 @@ impl VertexInfo {
             view,
             guard,
             projected: if finite && guard == 0 {
-                project(p, &ctx.viewport)
+                ctx.viewport.project(p)
             } else {
                 None
             },
@@ -517,7 +518,7 @@ impl VertexInfo {
 }
 
 struct SetupContext {
-    viewport: Mat4<typed_math::Ndc, typed_math::Screen>,
+    viewport: Viewport,
     size: (u32, u32),
     tiles_x: u32,
     guard: f32,
@@ -527,7 +528,7 @@ struct SetupContext {
 impl SetupContext {
     fn new(target: &Target, state: &PipelineState) -> Self {
         Self {
-            viewport: Mat4::viewport(target.width() as f32, target.height() as f32),
+            viewport: Viewport::new(target.width(), target.height()),
             size: (target.width(), target.height()),
             tiles_x: target.tiles_x(),
             guard: guard_band(target.width(), target.height()),
@@ -572,7 +573,14 @@ impl<V: Affine> Chunk<V> {
             if info[0].guard | info[1].guard | info[2].guard == 0 {
                 let q = info.map(|v| v.projected);
                 let result = self.emit(
-                    setup_projected(q, refs, ctx.size, ctx.state.cull, ctx.state.front_face),
+                    setup_projected(
+                        q,
+                        refs,
+                        ctx.size,
+                        ctx.state.cull,
+                        ctx.state.front_face,
+                        false,
+                    ),
                     ctx,
                 );
                 self.count(result);

@@ -187,8 +187,11 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 ) * t.inv_area
             };
             let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
-            let depth =
-                (l0 * t.z[0] + l1 * t.z[1] + l2 * t.z[2]).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+            let xs = glam::Vec4::new(x as f32, (x + 1) as f32, (x + 2) as f32, (x + 3) as f32);
+            let depth = t
+                .depth
+                .at4(xs, y as f32)
+                .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
             let mut pass = depth_test4(state, depth, stored);
@@ -284,7 +287,7 @@ fn test_pixel<V: Affine>(
         e[1] as f32 * t.inv_area,
         e[2] as f32 * t.inv_area,
     ];
-    let depth = (l[0] * t.z[0] + l[1] * t.z[1] + l[2] * t.z[2]).clamp(0.0, 1.0);
+    let depth = t.depth.at(x as f32, y as f32).clamp(0.0, 1.0);
     if !state.depth_compare.passes(depth, tile.depth[in_tile(x, y)]) {
         return;
     }

@@ -1,9 +1,14 @@
 //! Perspective divide, viewport, face culling and fixed-point triangle
-//! setup (8 sub-pixel bits, edge functions with the top-left rule).
+//! setup (8 sub-pixel bits, edge functions with the top-left rule). The
+//! divide, viewport and snapping follow lavapipe's arithmetic (see
+//! [`crate::viewport`]), the depth plane its setup (see
+//! [`crate::depth_plane`]).
 
-use typed_math::{ClipPoint, Mat4, Ndc, Point3, Screen};
+use typed_math::ClipPoint;
 
+use crate::depth_plane::{DepthPlane, lavapipe_order};
 use crate::state::{CullMode, FrontFace};
+use crate::viewport::Viewport;
 
 /// Sub-pixel precision: 8 bits, as in the DESIGN conventions.
 pub(crate) const SUBPIXEL_BITS: u32 = 8;
@@ -21,19 +26,6 @@ pub(crate) fn guard_band(width: u32, height: u32) -> f32 {
     2.0 * MAX_SCREEN / width.max(height) as f32 - 1.0
 }
 
-/// `x.round() as i64` (half away from zero) for finite `x` below 2^62 in
-/// magnitude (setup sees below 2^29; beyond, it saturates), without the
-/// `roundf` library call that baseline x86-64 compiles `round` to. `x - trunc(x)` is exact in f32, so comparing it
-/// with ±0.5 decides the rounding exactly as `round` does.
-#[inline(always)]
-pub(crate) fn round_to_i64(x: f32) -> i64 {
-    let t = x as i64;
-    let frac = x - t as f32;
-    // Branch-free: the fraction is unpredictable.
-    t.saturating_add(i64::from(frac >= 0.5))
-        .saturating_sub(i64::from(frac <= -0.5))
-}
-
 /// A triangle ready for rasterization, kept small (it is written once and
 /// read once per tile it touches): the edge functions are derived from the
 /// snapped vertices where the triangle is rasterized, see [`Edges`].
@@ -49,7 +41,8 @@ pub(crate) struct TriSetup {
     pub max_y: u32,
     /// 1 / (twice the signed area), for barycentrics.
     pub inv_area: f32,
-    pub z: [f32; 3],
+    /// Depth as a plane through the unsnapped vertices.
+    pub depth: DepthPlane,
     pub inv_w: [f32; 3],
     /// Vertex references: below the shaded-vertex count they index the
     /// vertex stage's output, above it the chunk's clipped vertices.
@@ -100,29 +93,18 @@ pub(crate) enum Rejected {
     Outside,
 }
 
-/// A vertex after the perspective divide and viewport: fixed-point screen
-/// position, depth and 1/w.
+/// A vertex after the perspective divide and viewport: fixed-point and
+/// unsnapped screen position, depth and 1/w.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Projected {
     /// Within the guard band |coordinate| < 2^29 (see [`MAX_SCREEN`]).
     pub fx: i32,
     pub fy: i32,
+    /// The unsnapped screen position, for the depth plane.
+    pub x: f32,
+    pub y: f32,
     pub z: f32,
     pub inv_w: f32,
-}
-
-/// Projects one clip position (w > 0, inside the guard band); `None` when
-/// the perspective divide is not finite.
-#[inline(always)]
-pub(crate) fn project(p: ClipPoint, viewport: &Mat4<Ndc, Screen>) -> Option<Projected> {
-    let ndc = p.perspective_divide()?;
-    let s: Point3<Screen> = *viewport * ndc;
-    Some(Projected {
-        fx: round_to_i64(s.x() * ONE as f32) as i32,
-        fy: round_to_i64(s.y() * ONE as f32) as i32,
-        z: s.z(),
-        inv_w: 1.0 / p.w(),
-    })
 }
 
 /// Sets up the clipped triangle `p` (clip positions, all with w > 0 and
@@ -131,20 +113,21 @@ pub(crate) fn project(p: ClipPoint, viewport: &Mat4<Ndc, Screen>) -> Option<Proj
 pub(crate) fn setup(
     p: [ClipPoint; 3],
     verts: [u32; 3],
-    viewport: &Mat4<Ndc, Screen>,
+    viewport: &Viewport,
     size: (u32, u32),
     cull: CullMode,
     front_face: FrontFace,
 ) -> Result<TriSetup, Rejected> {
     let mut q = [None; 3];
     for i in 0..3 {
-        q[i] = Some(project(p[i], viewport).ok_or(Rejected::Degenerate)?);
+        q[i] = Some(viewport.project(p[i]).ok_or(Rejected::Degenerate)?);
     }
-    setup_projected(q, verts, size, cull, front_face)
+    setup_projected(q, verts, size, cull, front_face, true)
 }
 
 /// Sets up a triangle from its projected vertices (`None`: the divide
-/// failed, a degenerate triangle).
+/// failed, a degenerate triangle); `clipped` when they come from clipping
+/// (see [`DepthPlane::exact`]).
 #[inline]
 pub(crate) fn setup_projected(
     q: [Option<Projected>; 3],
@@ -152,16 +135,17 @@ pub(crate) fn setup_projected(
     (width, height): (u32, u32),
     cull: CullMode,
     front_face: FrontFace,
+    clipped: bool,
 ) -> Result<TriSetup, Rejected> {
     let mut fx = [0i64; 3];
     let mut fy = [0i64; 3];
-    let mut z = [0f32; 3];
+    let mut screen = [[0f32; 3]; 3];
     let mut inv_w = [0f32; 3];
     for i in 0..3 {
         let q = q[i].ok_or(Rejected::Degenerate)?;
         fx[i] = i64::from(q.fx);
         fy[i] = i64::from(q.fy);
-        z[i] = q.z;
+        screen[i] = [q.x, q.y, q.z];
         inv_w[i] = q.inv_w;
     }
     // Twice the signed area in screen space (+y down): negative for
@@ -179,11 +163,11 @@ pub(crate) fn setup_projected(
         CullMode::Front if front_facing => return Err(Rejected::Facing),
         _ => {}
     }
+    let (fx_submitted, fy_submitted) = (fx, fy);
     let area = if area < 0 {
         // Rasterize with positive orientation: swap vertices 1 and 2.
         fx.swap(1, 2);
         fy.swap(1, 2);
-        z.swap(1, 2);
         inv_w.swap(1, 2);
         verts.swap(1, 2);
         -area
@@ -203,6 +187,13 @@ pub(crate) fn setup_projected(
     if px0 > px1 || py0 > py1 {
         return Err(Rejected::Outside);
     }
+    // Pixel centres are the setup's grid: pixel i at x = i.
+    let depth = if clipped {
+        let z = screen.map(|s| s[2]);
+        DepthPlane::exact(fx_submitted, fy_submitted, z, 0.5, (px0 as u32, py0 as u32))
+    } else {
+        DepthPlane::new(lavapipe_order(area).map(|i| screen[i]), 0.5)
+    };
 
     Ok(TriSetup {
         // Within the guard band |coordinate| < 2^29 (see `MAX_SCREEN`).
@@ -213,46 +204,9 @@ pub(crate) fn setup_projected(
         max_x: px1 as u32,
         max_y: py1 as u32,
         inv_area: 1.0 / area as f32,
-        z,
+        depth,
         inv_w,
         verts,
         front_facing,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::round_to_i64;
-
-    #[test]
-    fn rounding_matches_round() {
-        let check = |x: f32| assert_eq!(round_to_i64(x), x.round() as i64, "at {x:e}");
-        for i in -4096..=4096 {
-            let x = i as f32 / 8.0;
-            check(x);
-            check(f32::from_bits(x.to_bits() + 1));
-            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
-        }
-        // Around 2^23 and 2^24, where f32 spacing reaches 1 and 2, and the
-        // largest values setup sees.
-        for base in [8_388_608.0f32, 16_777_216.0, 268_435_456.0] {
-            for d in -8..=8 {
-                let x = base + d as f32;
-                check(x);
-                check(-x);
-                check(f32::from_bits(x.to_bits() + 1));
-                check(f32::from_bits(x.to_bits() - 1));
-            }
-        }
-        let mut v = 0x1234_5678u32;
-        for _ in 0..100_000 {
-            v ^= v << 13;
-            v ^= v >> 17;
-            v ^= v << 5;
-            let x = f32::from_bits(v);
-            if x.is_finite() && x.abs() < 1e18 {
-                check(x);
-            }
-        }
-    }
 }

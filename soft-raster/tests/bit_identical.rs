@@ -1,8 +1,13 @@
 //! Bit-exactness guard for optimizations: every scene here is rendered and
 //! its colour and depth buffers hashed; the expected hashes were recorded
 //! with the unoptimized rasterizer (commit `de6aad6`), then re-recorded for
-//! two deliberate changes: the exact-plane clipping fix, and the third
-//! barycentric taken from its own edge value instead of `1 − l1 − l2`. Any
+//! three deliberate changes: the exact-plane clipping fix, the third
+//! barycentric taken from its own edge value instead of `1 − l1 − l2`, and
+//! lavapipe's arithmetic (issue 10: fused viewport, ties-to-even snapping,
+//! `1/w` multiply, depth plane through the unsnapped vertices; for clipped
+//! triangles an exact f64 plane), which
+//! changes depth bits everywhere and colours only where surfaces overlap at
+//! nearly equal depth or a vertex sits on a rounding tie. Any
 //! other change to how a pixel is computed, even one ulp of depth, changes a
 //! hash.
 //!
@@ -168,11 +173,11 @@ fn scenes() -> Vec<(&'static str, Scene)> {
 
 /// Recorded with the unoptimized rasterizer.
 const EXPECTED: &[(&str, u64)] = &[
-    ("sphere", 0xb14e5f14db0abeb2),
-    ("bunny", 0x1b2439173b435eec),
-    ("blend", 0xde5fe1b313b87c30),
-    ("tiny", 0xd7d70301aee42c86),
-    ("quads", 0x9106123f6ea4b1b4),
+    ("sphere", 0x775718704bc7ccb1),
+    ("bunny", 0x2b548b601f67b887),
+    ("blend", 0x88fbcf66a1b614ff),
+    ("tiny", 0x5f52a1362bab7cfd),
+    ("quads", 0x9e47db257c0b38ca),
 ];
 
 #[test]
@@ -282,14 +287,14 @@ fn random_draw(seed: u64, state: PipelineState, format: ColorFormat) -> u64 {
 }
 
 const EXPECTED_RANDOM: &[u64] = &[
-    0x9a13d180719a14b6,
-    0xa9d3e2df6d683a5c,
-    0xe9f933e7609b3943,
-    0xb45dcdbd218b9abd,
+    0x6bb7086e84a24fa7,
+    0x4aaaf26611e99334,
+    0x85bbaad03a81b037,
+    0x690a960194ac5a3f,
     0xd2819aab8ccb05dc,
-    0xa88277d1610c203b,
-    0x7fb0a58707a2facc,
-    0xf12d1ba68c3ba3e0,
+    0x236a0be29d996de7,
+    0xf19f8c98fa2e7598,
+    0xfb6df33114d72f09,
 ];
 
 #[test]

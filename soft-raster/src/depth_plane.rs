@@ -1,0 +1,150 @@
+//! The depth of a triangle as a plane in screen space, set up as lavapipe
+//! (Mesa llvmpipe's `lp_state_setup.c`) does: from the *unsnapped* screen
+//! positions, referred to the first vertex, evaluated with two fused
+//! multiply-adds. Same inputs, same operations, same order: the same bits,
+//! so near-coplanar surfaces are ordered as on the reference driver.
+//!
+//! Clipped triangles can have vertices at the guard band (2^20 pixels),
+//! where f32 positions are too coarse for that setup; their plane comes
+//! from the exact fixed-point positions in f64 instead, referred to a pixel
+//! of the triangle's clamped bounding box ([`DepthPlane::exact`]).
+
+use crate::viewport::{fma, fma4};
+
+/// `z(x, y) = fma(dzdy, y − oy, fma(dzdx, x − ox, a0))`, with `(x, y)` on
+/// the setup's grid: pixel centres for one sample per pixel (pixel `i` at
+/// `x = i`), pixel corners for multisampling (sample `s` of pixel `i` at
+/// `x = i + sₓ`), as llvmpipe's half-pixel offset does. `(ox, oy)` is
+/// `(0, 0)` for lavapipe's planes (subtracting zero is exact: the same
+/// bits) and a pixel near the triangle for [`DepthPlane::exact`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct DepthPlane {
+    pub a0: f32,
+    pub dzdx: f32,
+    pub dzdy: f32,
+    pub ox: f32,
+    pub oy: f32,
+}
+
+impl DepthPlane {
+    /// The plane through the screen positions `v` (x, y, depth) in
+    /// lavapipe's vertex order, for a pixel grid offset by `origin`
+    /// (0.5: pixel centres, 0: pixel corners).
+    #[inline(always)]
+    pub(crate) fn new(v: [[f32; 3]; 3], origin: f32) -> Self {
+        let [[x0, y0, z0], [x1, y1, z1], [x2, y2, z2]] = v;
+        let (x0c, y0c) = (x0 - origin, y0 - origin);
+        let (dx01, dy01) = (x0 - x1, y0 - y1);
+        let (dx20, dy20) = (x2 - x0, y2 - y0);
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        let (dx20, dy20, dx01, dy01) = (dx20 * ooa, dy20 * ooa, dx01 * ooa, dy01 * ooa);
+        let (dz01, dz20) = (z0 - z1, z2 - z0);
+        let dzdx = dz01 * dy20 - dz20 * dy01;
+        let dzdy = dz20 * dx01 - dz01 * dx20;
+        let a0 = z0 - (dzdx * x0c + dzdy * y0c);
+        Self {
+            a0,
+            dzdx,
+            dzdy,
+            ox: 0.0,
+            oy: 0.0,
+        }
+    }
+
+    /// The plane through the fixed-point positions `(fx, fy)` (see
+    /// [`crate::setup`]) with depths `z`, computed in f64 from the exact
+    /// integers and referred to the grid point `(ox, oy)` (a pixel of the
+    /// triangle): for clipped triangles, whose vertices may lie far
+    /// outside the target. `origin` as in [`new`](Self::new), in pixels.
+    pub(crate) fn exact(
+        fx: [i64; 3],
+        fy: [i64; 3],
+        z: [f32; 3],
+        origin: f32,
+        (ox, oy): (u32, u32),
+    ) -> Self {
+        let one = crate::setup::ONE as f64;
+        let off = f64::from(origin) - 0.5;
+        let x = fx.map(|v| (v - crate::setup::HALF) as f64 / one - off);
+        let y = fy.map(|v| (v - crate::setup::HALF) as f64 / one - off);
+        let z = z.map(f64::from);
+        let (dx1, dy1, dz1) = (x[1] - x[0], y[1] - y[0], z[1] - z[0]);
+        let (dx2, dy2, dz2) = (x[2] - x[0], y[2] - y[0], z[2] - z[0]);
+        let area = dx1 * dy2 - dy1 * dx2;
+        let dzdx = (dz1 * dy2 - dz2 * dy1) / area;
+        let dzdy = (dx1 * dz2 - dx2 * dz1) / area;
+        let (ox, oy) = (f64::from(ox), f64::from(oy));
+        let a0 = z[0] + dzdx * (ox - x[0]) + dzdy * (oy - y[0]);
+        Self {
+            a0: a0 as f32,
+            dzdx: dzdx as f32,
+            dzdy: dzdy as f32,
+            ox: ox as f32,
+            oy: oy as f32,
+        }
+    }
+
+    /// The depth at `(x, y)` on the setup's grid.
+    #[inline(always)]
+    pub(crate) fn at(&self, x: f32, y: f32) -> f32 {
+        fma(self.dzdy, y - self.oy, fma(self.dzdx, x - self.ox, self.a0))
+    }
+
+    /// [`at`](Self::at) at four x positions on one row.
+    #[inline(always)]
+    pub(crate) fn at4(&self, x: glam::Vec4, y: f32) -> glam::Vec4 {
+        fma4(
+            glam::Vec4::splat(self.dzdy),
+            glam::Vec4::splat(y - self.oy),
+            fma4(
+                glam::Vec4::splat(self.dzdx),
+                x - glam::Vec4::splat(self.ox),
+                glam::Vec4::splat(self.a0),
+            ),
+        )
+    }
+}
+
+/// Lavapipe's vertex order for a triangle submitted as `0, 1, 2` whose
+/// fixed-point area in this rasterizer's convention is `area`: llvmpipe
+/// keeps the order when its own area (the opposite sign) is positive and
+/// swaps the last two vertices otherwise (the provoking vertex first, as
+/// in Vulkan).
+#[inline(always)]
+pub(crate) fn lavapipe_order(area: i64) -> [usize; 3] {
+    if area < 0 { [0, 1, 2] } else { [0, 2, 1] }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_plane_passes_through_the_vertices() {
+        let v = [[10.25, 3.5, 0.25], [40.0, 7.75, 0.5], [12.0, 30.0, 0.75]];
+        let p = DepthPlane::new(v, 0.5);
+        for [x, y, z] in v {
+            assert!((p.at(x - 0.5, y - 0.5) - z).abs() < 1e-6);
+        }
+        let q = DepthPlane::new(v, 0.0);
+        for [x, y, z] in v {
+            assert!((q.at(x, y) - z).abs() < 1e-6);
+        }
+        // The exact plane agrees (the vertices lie on the 1/256 grid).
+        let fixed = |v: f32| (v * 256.0) as i64;
+        let e = DepthPlane::exact(
+            v.map(|p| fixed(p[0])),
+            v.map(|p| fixed(p[1])),
+            v.map(|p| p[2]),
+            0.5,
+            (10, 3),
+        );
+        for [x, y, z] in v {
+            assert!((e.at(x - 0.5, y - 0.5) - z).abs() < 1e-6);
+        }
+        let four = p.at4(glam::Vec4::new(1.0, 2.0, 3.0, 4.0), 9.0);
+        for (k, x) in [1.0, 2.0, 3.0, 4.0].into_iter().enumerate() {
+            assert_eq!(four[k].to_bits(), p.at(x, 9.0).to_bits());
+        }
+    }
+}

@@ -1,0 +1,231 @@
+//! The viewport transform and sub-pixel snapping with lavapipe's
+//! arithmetic, so that on-screen triangles cover the same pixels as on the
+//! reference GPU driver (Mesa llvmpipe/lavapipe):
+//!
+//! - the perspective divide multiplies by `1 / w` (Mesa's draw module
+//!   stores `1 / w` and multiplies each coordinate by it);
+//! - the viewport is one fused multiply-add per axis:
+//!   `x = fma(ndc.x, w / 2, w / 2)`, `y = fma(ndc.y, −h / 2, h / 2)`
+//!   (wgpu flips y with a negative viewport height; lavapipe's scale is
+//!   `height / 2` and its translation `y + height / 2`);
+//! - the fixed-point position is `(x − 0.5) · 256` rounded to nearest with
+//!   ties to even (SSE `cvtps2dq`), measured from the first pixel centre.
+//!
+//! Vulkan allows other roundings; matching these makes coverage identical.
+
+use typed_math::ClipPoint;
+
+use crate::setup::{HALF, ONE, Projected};
+
+/// `a · b + c` with one rounding (IEEE fused multiply-add).
+///
+/// With the `fma` target feature this is the instruction. Without it (the
+/// x86-64 baseline), the exact product of two f32 fits an f64, so
+/// `a · b + c` in f64 rounds once to f64; rounding that to f32 is the
+/// correctly rounded result unless the f64 value lies exactly on an f32
+/// rounding midpoint (then the first rounding may have decided the tie) or
+/// outside the normal f32 range: those rare inputs take `f32::mul_add`
+/// (a library call).
+#[inline(always)]
+pub(crate) fn fma(a: f32, b: f32, c: f32) -> f32 {
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        let s = f64::from(a) * f64::from(b) + f64::from(c);
+        let m = s.abs();
+        // The low 29 of f64's 52 fraction bits are those f32 drops: a
+        // midpoint has only the top one of them set.
+        let midpoint = s.to_bits() & 0x1FFF_FFFF == 0x1000_0000;
+        let normal = m >= f64::from(f32::MIN_POSITIVE) && m <= f64::from(f32::MAX);
+        if (normal || m == 0.0) && !midpoint {
+            s as f32
+        } else {
+            a.mul_add(b, c)
+        }
+    }
+}
+
+/// [`fma`] on four lanes.
+#[inline(always)]
+pub(crate) fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4 {
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        glam::Vec4::new(
+            fma(a.x, b.x, c.x),
+            fma(a.y, b.y, c.y),
+            fma(a.z, b.z, c.z),
+            fma(a.w, b.w, c.w),
+        )
+    }
+}
+
+/// `x` rounded to the nearest integer, ties to even (as SSE `cvtps2dq` in
+/// the default rounding mode), for finite `x` below 2^62 in magnitude;
+/// without the `roundevenf` library call baseline x86-64 compiles
+/// `round_ties_even` to. `x − trunc(x)` is exact in f32.
+#[inline(always)]
+pub(crate) fn round_ties_even_to_i64(x: f32) -> i64 {
+    let t = x as i64;
+    let frac = x - t as f32;
+    let odd = t & 1 != 0;
+    // Branch-free: the fraction is unpredictable.
+    let up = (frac > 0.5) | ((frac == 0.5) & odd);
+    let down = (frac < -0.5) | ((frac == -0.5) & odd);
+    t.saturating_add(i64::from(up))
+        .saturating_sub(i64::from(down))
+}
+
+/// The fixed-point coordinate of a screen coordinate `s` in pixels, in the
+/// rasterizer's convention (pixel centre `i + 0.5` at `i · ONE + HALF`):
+/// lavapipe's `round_even((s − 0.5) · 256)`, moved back by the half pixel
+/// (an exact integer addition).
+#[inline(always)]
+pub(crate) fn snap(s: f32) -> i64 {
+    round_ties_even_to_i64((s - 0.5) * ONE as f32) + HALF
+}
+
+/// The viewport of a `width × height` target, as lavapipe stores it for
+/// wgpu's flipped viewport: scale `(w/2, −h/2)`, translation `(w/2, h/2)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Viewport {
+    half_width: f32,
+    half_height: f32,
+}
+
+impl Viewport {
+    pub(crate) fn new(width: u32, height: u32) -> Self {
+        Self {
+            half_width: 0.5 * width as f32,
+            half_height: 0.5 * height as f32,
+        }
+    }
+
+    /// Screen x, y and depth of a clip position, and `1 / w`; `None` when
+    /// `w ≤ 0` or a result is not finite.
+    #[inline(always)]
+    pub(crate) fn screen(&self, p: ClipPoint) -> Option<([f32; 3], f32)> {
+        let w = p.w();
+        if w.is_nan() || w <= 0.0 {
+            return None;
+        }
+        let inv_w = 1.0 / w;
+        let sx = fma(p.x() * inv_w, self.half_width, self.half_width);
+        let sy = fma(p.y() * inv_w, -self.half_height, self.half_height);
+        // The depth scale is 1 and the translation 0: fma is the product.
+        let sz = p.z() * inv_w;
+        (sx.is_finite() && sy.is_finite() && sz.is_finite() && inv_w.is_finite())
+            .then_some(([sx, sy, sz], inv_w))
+    }
+
+    /// Projects one clip position (inside the guard band): divide,
+    /// viewport and snap.
+    #[inline(always)]
+    pub(crate) fn project(&self, p: ClipPoint) -> Option<Projected> {
+        let ([sx, sy, sz], inv_w) = self.screen(p)?;
+        Some(Projected {
+            fx: snap(sx) as i32,
+            fy: snap(sy) as i32,
+            x: sx,
+            y: sy,
+            z: sz,
+            inv_w,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A xorshift stream of f32 bit patterns.
+    fn floats(mut v: u32, n: usize) -> impl Iterator<Item = f32> {
+        (0..n).map(move |_| {
+            v ^= v << 13;
+            v ^= v >> 17;
+            v ^= v << 5;
+            f32::from_bits(v)
+        })
+    }
+
+    #[test]
+    fn fma_is_correctly_rounded() {
+        let check = |a: f32, b: f32, c: f32| {
+            let (got, want) = (fma(a, b, c), a.mul_add(b, c));
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                "fma({a:e}, {b:e}, {c:e}) = {got:e}, not {want:e}"
+            );
+        };
+        let mut it = floats(0x9e37_79b9, 300_000);
+        while let (Some(a), Some(b), Some(c)) = (it.next(), it.next(), it.next()) {
+            check(a, b, c);
+            // Magnitudes the rasterizer sees.
+            let (a, b, c) = (a.fract() * 2048.0, b.fract(), c.fract() * 4096.0);
+            check(a, b, c);
+        }
+        // Products whose sum with c lands on an f32 midpoint in f64, and
+        // near it: 1 + 2^-24 (a tie) and its neighbours by 2^-60.
+        for d in [-1.0f32, 0.0, 1.0] {
+            let a = 1.0 + f32::EPSILON; // 1 + 2^-23
+            let b = f32::from_bits(0x3380_0000) * (1.0 + d * f32::EPSILON); // 2^-24 (1 ± 2^-23)
+            check(a, b, 1.0);
+            check(-a, b, -1.0);
+            check(a, -b, 1.0);
+        }
+        for (a, b, c) in [
+            (0.0, 5.0, -0.0),
+            (-0.0, 5.0, 0.0),
+            (f32::MAX, 2.0, -f32::MAX),
+            (1e-30, 1e-10, 0.0),
+            (f32::INFINITY, 0.0, 1.0),
+            (f32::NAN, 1.0, 1.0),
+        ] {
+            check(a, b, c);
+        }
+    }
+
+    #[test]
+    fn rounding_is_ties_to_even() {
+        let check = |x: f32| {
+            assert_eq!(
+                round_ties_even_to_i64(x),
+                x.round_ties_even() as i64,
+                "at {x:e}"
+            )
+        };
+        for i in -4096..=4096 {
+            let x = i as f32 / 8.0;
+            check(x);
+            check(f32::from_bits(x.to_bits() + 1));
+            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
+        }
+        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0, 268_435_456.0] {
+            for d in -8..=8 {
+                let x = base + d as f32 * 0.5;
+                check(x);
+                check(-x);
+            }
+        }
+        for x in floats(0x1234_5678, 100_000) {
+            if x.is_finite() && x.abs() < 1e18 {
+                check(x);
+            }
+        }
+    }
+
+    #[test]
+    fn snapping_rounds_ties_to_even_from_the_pixel_centre() {
+        // (s − 0.5) · 256 = 0.5 → 0 (even), 1.5 → 2, −0.5 → 0.
+        assert_eq!(snap(0.5 + 0.5 / 256.0), HALF);
+        assert_eq!(snap(0.5 + 1.5 / 256.0), HALF + 2);
+        assert_eq!(snap(0.5 - 0.5 / 256.0), HALF);
+        assert_eq!(snap(3.25), 3 * ONE + ONE / 4);
+    }
+}
