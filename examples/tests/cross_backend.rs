@@ -419,3 +419,73 @@ fn random_scenes_agree() {
         }
     }
 }
+
+/// The lit bunny with its lights twice as bright: hot enough to blow out
+/// without a tone curve.
+fn hot_bunny(tone: shaders::ToneMapping, exposure: f32) -> shaders::Scene {
+    let mut scene = scene("lit_bunny", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    for light in &mut scene.lights {
+        match light {
+            shaders::Light::Directional { intensity, .. }
+            | shaders::Light::Point { intensity, .. } => *intensity *= 2.0,
+        }
+    }
+    scene.tone_mapping = tone;
+    scene.exposure = exposure;
+    scene
+}
+
+/// Share of the covered pixels (not the clear colour) that are pure white,
+/// and the covered share of the image, on the CPU backend.
+fn blown_out(scene: &shaders::Scene) -> (f64, f64) {
+    let image = SoftBackend::new().render(scene).expect("CPU render");
+    let clear = scene.clear_color.to_srgb8().to_array();
+    let covered: Vec<_> = image
+        .pixels()
+        .iter()
+        .map(|p| p.to_array())
+        .filter(|p| p[..3] != clear[..3])
+        .collect();
+    let white = covered.iter().filter(|p| p[..3] == [255; 3]).count();
+    (
+        white as f64 / covered.len().max(1) as f64,
+        covered.len() as f64 / image.pixels().len() as f64,
+    )
+}
+
+/// Exposure and tone mapping: a lit scene whose highlights blow out to pure
+/// white without a tone curve keeps no pure white pixel with Reinhard or
+/// ACES-fitted, covers as much as before, and the backends agree with the
+/// curve on.
+#[test]
+fn tone_mapping_keeps_a_hot_bunny_from_blowing_out() {
+    let (white, covered) = blown_out(&hot_bunny(shaders::ToneMapping::None, 0.0));
+    println!(
+        "no tone curve: {:.1}% of the bunny pure white",
+        100.0 * white
+    );
+    assert!(
+        white > 0.10,
+        "the scene should blow out without a tone curve: {white}"
+    );
+    for (tone, exposure) in [
+        (shaders::ToneMapping::Reinhard, 0.0),
+        (shaders::ToneMapping::AcesFitted, 0.0),
+        (shaders::ToneMapping::AcesFitted, -1.0),
+    ] {
+        let scene = hot_bunny(tone, exposure);
+        let (white_t, covered_t) = blown_out(&scene);
+        println!(
+            "{tone:?} at {exposure} EV: {:.2}% of the bunny pure white",
+            100.0 * white_t
+        );
+        assert_eq!(white_t, 0.0, "{tone:?} still blows out");
+        assert!(
+            (covered_t - covered).abs() < 0.01,
+            "{tone:?} changed coverage: {covered_t} vs {covered}"
+        );
+        check_scene(&format!("tone_mapping_{tone:?}_{exposure}ev"), &scene, 0.15);
+    }
+}

@@ -279,8 +279,11 @@ impl GpuBackend {
             {
                 // The clear colour snapped to the linear value of its sRGB8
                 // code, so that the driver's conversion lands on the code
-                // the CPU backend writes.
-                let clear = scene.clear_color.to_srgb8().to_linear();
+                // the CPU backend writes (after the tone curve, as every
+                // fragment).
+                let clear = shaders::tone::tone_map(&frame, scene.clear_color)
+                    .to_srgb8()
+                    .to_linear();
                 let c = clear.to_array().map(f64::from);
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("scene"),

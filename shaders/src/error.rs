@@ -250,6 +250,12 @@ pub enum SceneError {
         /// The limit, [`MAX_LIGHTS`](crate::MAX_LIGHTS).
         max: usize,
     },
+    /// An exposure that is not finite or beyond
+    /// ±[`MAX_EXPOSURE_EV`](crate::tone::MAX_EXPOSURE_EV).
+    InvalidExposure {
+        /// The exposure in EV.
+        ev: f32,
+    },
     /// A light with a non-finite or negative parameter.
     InvalidLight {
         /// Light number.
@@ -318,6 +324,11 @@ impl fmt::Display for SceneError {
                     "scene has {count} lights; the shaders support at most {max}"
                 )
             }
+            Self::InvalidExposure { ev } => write!(
+                f,
+                "exposure {ev} EV is not finite or beyond ±{} EV",
+                crate::tone::MAX_EXPOSURE_EV
+            ),
             Self::InvalidLight { light } => {
                 write!(f, "light {light} has a NaN, infinite or negative parameter")
             }

@@ -69,6 +69,7 @@ pub mod shading;
 pub mod sprites;
 pub mod text;
 pub mod texture;
+pub mod tone;
 pub mod uniforms;
 pub mod writing_shaders;
 
@@ -81,6 +82,7 @@ pub use program::{DynProgram, FragmentInput, NoParams, Program, VaryingBlock};
 pub use raster_state::{CullMode, DepthCompare, FrontFace, RasterState};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};
 pub use texture::{AddressMode, FilterMode, Texture, TextureId};
+pub use tone::ToneMapping;
 pub use uniforms::{FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, Vertex};
 
 typed_math::frame! {

@@ -305,6 +305,12 @@ impl<P: Program> DynProgram for Erased<P> {
             let v = P::Varyings::from_block(v);
             *o = P::fragment(frame, instance, &params, textures, &v, input);
         }
+        // Exposure and tone curve, as the WGSL `fs_main` applies them.
+        if frame.tone_mapping != crate::tone::TONE_NONE || frame.exposure_scale != 1.0 {
+            for o in out.iter_mut() {
+                *o = crate::tone::tone_map(frame, *o);
+            }
+        }
     }
 }
 
@@ -371,7 +377,7 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
     }
     s.push('\n');
     let mut sources: Vec<&str> = Vec::new();
-    for f in P::wgsl_functions() {
+    for f in std::iter::once(crate::tone::WGSL).chain(P::wgsl_functions()) {
         if !sources.contains(&f) {
             sources.push(f);
         }
@@ -406,9 +412,9 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         s.push_str(
             "    let input = FragmentInput(io.clip_position.xy, io.clip_position.z, front_facing);\n",
         );
-        let _ = writeln!(s, "    return {}(v, input);\n}}", P::FRAGMENT_FN);
+        let _ = writeln!(s, "    return tone_map({}(v, input));\n}}", P::FRAGMENT_FN);
     } else {
-        let _ = writeln!(s, "    return {}(v);\n}}", P::FRAGMENT_FN);
+        let _ = writeln!(s, "    return tone_map({}(v));\n}}", P::FRAGMENT_FN);
     }
     s
 }

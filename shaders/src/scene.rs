@@ -12,6 +12,7 @@ use crate::layout::GpuNormalMatrix;
 use crate::mesh::Mesh;
 use crate::program::{DynProgram, Erased, Program};
 use crate::texture::Texture;
+use crate::tone::ToneMapping;
 use crate::uniforms::{
     FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
 };
@@ -482,8 +483,16 @@ pub struct Scene {
     pub lights: Vec<Light>,
     /// Ambient light added to every lit surface.
     pub ambient: Color<LinearRgb>,
-    /// The colour the image is cleared to (linear, straight alpha).
+    /// The colour the image is cleared to (linear, straight alpha); the
+    /// tone curve applies to it as to every fragment.
     pub clear_color: Color<LinearRgba>,
+    /// The tone curve applied in linear light before sRGB encoding
+    /// ([`crate::tone`]); [`ToneMapping::None`] by default.
+    pub tone_mapping: ToneMapping,
+    /// Exposure in EV (stops): colours are scaled by `2^exposure` before
+    /// the tone curve; finite, within ±[`MAX_EXPOSURE_EV`](crate::tone::MAX_EXPOSURE_EV);
+    /// 0 by default.
+    pub exposure: f32,
 }
 
 impl Scene {
@@ -496,6 +505,8 @@ impl Scene {
             lights: Vec::new(),
             ambient: Color::<LinearRgb>::new(0.05, 0.05, 0.05),
             clear_color: Color::<LinearRgba>::new(0.0, 0.0, 0.0, 1.0),
+            tone_mapping: ToneMapping::None,
+            exposure: 0.0,
         }
     }
     /// Adds an instance.
@@ -524,6 +535,7 @@ impl Scene {
                 what: "clear_color",
             });
         }
+        crate::tone::exposure_scale(self.exposure)?;
         if self.lights.len() > MAX_LIGHTS {
             return Err(SceneError::TooManyLights {
                 count: self.lights.len(),
@@ -578,9 +590,12 @@ impl Scene {
             ambient: self.ambient,
             _pad: 0.0,
             lights,
+            exposure_scale: crate::tone::exposure_scale(self.exposure)?,
+            tone_mapping: self.tone_mapping.code(),
+            _pad_tone0: 0.0,
+            _pad_tone1: 0.0,
         })
     }
-
     /// The uniforms of every instance under `world_to_clip`, in order.
     pub fn instance_uniforms(
         &self,

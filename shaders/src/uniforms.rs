@@ -63,6 +63,14 @@ crate::wgsl_struct! {
         pub _pad: f32,
         /// The lights; entries past `light_count` are ignored.
         pub lights: [LightUniform; MAX_LIGHTS],
+        /// Linear exposure scale, `2^EV` ([`crate::tone`]).
+        pub exposure_scale: f32,
+        /// The tone curve, a `TONE_*` code of [`crate::tone`].
+        pub tone_mapping: u32,
+        /// Explicit padding to WGSL's 16-byte struct size.
+        pub _pad_tone0: f32,
+        /// Explicit padding to WGSL's 16-byte struct size.
+        pub _pad_tone1: f32,
     }
 }
 

@@ -47,6 +47,10 @@ fn frame(camera: Point3<World>, ambient: f32, lights: &[LightUniform]) -> FrameU
         ambient: Color::<LinearRgb>::new(ambient, ambient, ambient),
         _pad: 0.0,
         lights: slots,
+        exposure_scale: 1.0,
+        tone_mapping: shaders::tone::TONE_NONE,
+        _pad_tone0: 0.0,
+        _pad_tone1: 0.0,
     }
 }
 

@@ -130,7 +130,7 @@ impl SoftBackend {
             _ => Target::new(w, h, ColorFormat::Rgba8Srgb)?,
         };
         let target = self.target.insert(target);
-        target.clear(scene.clear_color, 1.0);
+        target.clear(shaders::tone::tone_map(&frame, scene.clear_color), 1.0);
 
         // Interleave each mesh once; forget meshes no longer in the scene.
         let in_scene: std::collections::HashSet<MeshId> =
