@@ -12,7 +12,7 @@ use typed_math::{
 };
 
 /// Every named test scene.
-pub const SCENES: [&str; 10] = [
+pub const SCENES: [&str; 11] = [
     "hello_triangle",
     "depth_overlap",
     "lit_bunny",
@@ -23,6 +23,7 @@ pub const SCENES: [&str; 10] = [
     "tiny_triangles",
     "nonuniform_scale",
     "car",
+    "shadows",
 ];
 
 /// The time along its path (seconds) at which the `car` scene shows the
@@ -96,6 +97,7 @@ pub fn scene(name: &str, width: u32, height: u32) -> Option<Result<Scene, Render
         "tiny_triangles" => tiny_triangles,
         "nonuniform_scale" => nonuniform_scale,
         "car" => car,
+        "shadows" => shadows,
         "showcase" => showcase,
         _ => return None,
     };
@@ -333,6 +335,59 @@ fn tiny_triangles(w: u32, h: u32) -> Result<Scene, RenderError> {
             Material::new(Shading::Lambert, linear_rgba(0.3, 0.8, 0.9, 1.0)),
         ));
     }
+    Ok(scene)
+}
+
+/// A cube, a sphere and a torus on a floor, shadowed by a directional sun
+/// (orthographic map) and a spot light (perspective map).
+fn shadows(w: u32, h: u32) -> Result<Scene, RenderError> {
+    let mut scene = Scene::new(camera(
+        Point3::new(0.0, 3.5, 6.5),
+        Point3::new(0.0, 0.3, 0.0),
+        w,
+        h,
+    )?);
+    scene.add_shadowed_light(Light::Directional {
+        direction: Dir3::new(Vec3::new(0.6, -1.0, 0.45)).expect("non-zero"),
+        color: linear_rgb(1.0, 0.96, 0.9),
+        intensity: 0.6,
+    });
+    let spot_at = Point3::new(2.0, 3.5, 2.5);
+    scene.add_shadowed_light(Light::Spot {
+        position: spot_at,
+        direction: (Point3::new(0.0, 0.0, 0.0) - spot_at)
+            .normalize()
+            .expect("non-zero"),
+        inner_angle: degs(20.0),
+        outer_angle: degs(32.0),
+        color: linear_rgb(0.5, 0.7, 1.0),
+        intensity: 14.0,
+    });
+    scene.shadows.map_size = 512;
+    let floor = Arc::new(generate::plane(7.0, 7.0, 1, 1).map_err(mesh_err)?);
+    scene.add(place(
+        &floor,
+        Mat4::IDENTITY,
+        Material::new(Shading::Lambert, linear_rgba(0.75, 0.75, 0.72, 1.0)),
+    ));
+    let cube = Arc::new(generate::cube(1.0).map_err(mesh_err)?);
+    scene.add(place(
+        &cube,
+        Mat4::rotate_y(degs(25.0)).then_translate(Vec3::new(-1.3, 0.5, -0.2)),
+        Material::new(Shading::Lambert, linear_rgba(0.8, 0.3, 0.25, 1.0)),
+    ));
+    let sphere = Arc::new(generate::uv_sphere(0.6, 32, 16).map_err(mesh_err)?);
+    scene.add(place(
+        &sphere,
+        Mat4::translate(Vec3::new(0.9, 0.9, 0.2)),
+        Material::new(Shading::BlinnPhong, linear_rgba(0.25, 0.5, 0.8, 1.0)),
+    ));
+    let torus = Arc::new(generate::torus(0.45, 0.15, 32, 12).map_err(mesh_err)?);
+    scene.add(place(
+        &torus,
+        Mat4::rotate_x(degs(70.0)).then_translate(Vec3::new(0.0, 0.75, 1.5)),
+        Material::new(Shading::Lambert, linear_rgba(0.85, 0.75, 0.3, 1.0)),
+    ));
     Ok(scene)
 }
 

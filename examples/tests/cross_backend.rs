@@ -126,6 +126,7 @@ scene_tests!(
     nonuniform_scale: 0.07,
     car: 0.37,
     showcase: 0.3,
+    shadows: 0.35,
 );
 
 /// The user materials of `examples::materials` (toon, procedural wood, the
@@ -429,7 +430,8 @@ fn hot_bunny(tone: shaders::ToneMapping, exposure: f32) -> shaders::Scene {
     for light in &mut scene.lights {
         match light {
             shaders::Light::Directional { intensity, .. }
-            | shaders::Light::Point { intensity, .. } => *intensity *= 2.0,
+            | shaders::Light::Point { intensity, .. }
+            | shaders::Light::Spot { intensity, .. } => *intensity *= 2.0,
         }
     }
     scene.tone_mapping = tone;

@@ -8,6 +8,7 @@ use crate::error::GpuError;
 use crate::offscreen::Offscreen;
 use crate::pipelines::{COLOR_FORMAT, Pipelines};
 use crate::resources::Resources;
+use crate::shadow_pass::ShadowPass;
 
 /// The GPU backend: a device, a cached pipeline per shader program and
 /// fixed-function state, meshes and textures
@@ -39,7 +40,9 @@ pub struct GpuBackend {
     resources: Resources,
     offscreen: Option<Offscreen>,
     frame_buffer: wgpu::Buffer,
-    frame_group: wgpu::BindGroup,
+    /// The shadow depth passes and the frame bind group (uniforms and
+    /// shadow maps).
+    shadows: ShadowPass,
     uniforms: Option<UniformBuffers>,
     instance_stride: u64,
     params_stride: u64,
@@ -85,7 +88,7 @@ impl GpuBackend {
 
     /// A backend on an existing device (e.g. one shared with a window).
     pub fn with_context(ctx: GpuContext) -> Result<Self, GpuError> {
-        let (pipelines, frame_buffer, frame_group) = ctx.scoped(|| {
+        let (pipelines, frame_buffer, shadows) = ctx.scoped(|| {
             let pipelines = Pipelines::new(&ctx.device);
             let frame_buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("frame uniforms"),
@@ -93,15 +96,8 @@ impl GpuBackend {
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
-            let frame_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("frame uniforms"),
-                layout: &pipelines.frame_layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: frame_buffer.as_entire_binding(),
-                }],
-            });
-            (pipelines, frame_buffer, frame_group)
+            let shadows = ShadowPass::new(&ctx.device, &pipelines.frame_layout, &frame_buffer);
+            (pipelines, frame_buffer, shadows)
         })?;
         let align = ctx.device.limits().min_uniform_buffer_offset_alignment as u64;
         Ok(Self {
@@ -110,7 +106,7 @@ impl GpuBackend {
             resources: Resources::default(),
             offscreen: None,
             frame_buffer,
-            frame_group,
+            shadows,
             uniforms: None,
             instance_stride: aligned(size_of::<InstanceUniforms>(), align),
             params_stride: aligned(MAX_PARAMS_SIZE, align),
@@ -176,7 +172,7 @@ impl GpuBackend {
             resources,
             offscreen,
             frame_buffer,
-            frame_group,
+            shadows,
             uniforms,
             instance_stride,
             params_stride,
@@ -221,6 +217,14 @@ impl GpuBackend {
                 });
             }
             resources.end_uploads();
+            shadows.prepare(
+                &ctx.device,
+                &ctx.queue,
+                &pipelines.frame_layout,
+                frame_buffer,
+                scene,
+                &frame,
+            )?;
 
             // Uniforms: one frame block; per instance, its block and its
             // material block in slot `i` of two dynamically offset buffers.
@@ -276,6 +280,7 @@ impl GpuBackend {
             }
 
             let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            shadows.encode(&mut encoder, scene, &frame, resources);
             {
                 // The clear colour snapped to the linear value of its sRGB8
                 // code, so that the driver's conversion lands on the code
@@ -311,7 +316,7 @@ impl GpuBackend {
                     }),
                     ..Default::default()
                 });
-                pass.set_bind_group(0, &*frame_group, &[]);
+                pass.set_bind_group(0, shadows.frame_group(), &[]);
                 for draw in &staging.draws {
                     let i = draw.instance as u64;
                     pass.set_pipeline(&draw.pipeline);

@@ -36,6 +36,7 @@ mod pipelines;
 #[cfg(feature = "surface")]
 pub mod present;
 mod resources;
+mod shadow_pass;
 
 pub use backend::GpuBackend;
 pub use context::{GpuContext, quiet_mesa_device_select, vulkan_instance};

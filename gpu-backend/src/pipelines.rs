@@ -49,7 +49,7 @@ fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLay
     }
 }
 
-fn vertex_format(f: VertexFormat) -> wgpu::VertexFormat {
+pub(crate) fn vertex_format(f: VertexFormat) -> wgpu::VertexFormat {
     match f {
         VertexFormat::Float32x2 => wgpu::VertexFormat::Float32x2,
         VertexFormat::Float32x3 => wgpu::VertexFormat::Float32x3,
@@ -174,7 +174,14 @@ impl Pipelines {
     pub fn new(device: &wgpu::Device) -> Self {
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame uniforms"),
-            entries: &[uniform_entry(0, size_of::<FrameUniforms>(), false)],
+            entries: &{
+                let [maps, sampler] = crate::shadow_pass::frame_layout_entries();
+                [
+                    uniform_entry(0, size_of::<FrameUniforms>(), false),
+                    maps,
+                    sampler,
+                ]
+            },
         });
         // The material block is bound for every program, also those that
         // declare none, so that one layout serves them all.

@@ -256,6 +256,11 @@ pub enum SceneError {
         /// The exposure in EV.
         ev: f32,
     },
+    /// Shadow settings that the scene cannot use (see
+    /// [`Shadows`](crate::shadow::Shadows)): too many maps, a size beyond
+    /// [`MAX_SHADOW_MAP_SIZE`](crate::shadow::MAX_SHADOW_MAP_SIZE), a bad
+    /// bias, a point light or a missing light.
+    InvalidShadows(String),
     /// A light with a non-finite or negative parameter.
     InvalidLight {
         /// Light number.
@@ -329,8 +334,14 @@ impl fmt::Display for SceneError {
                 "exposure {ev} EV is not finite or beyond ±{} EV",
                 crate::tone::MAX_EXPOSURE_EV
             ),
+            Self::InvalidShadows(msg) => write!(f, "invalid shadow settings: {msg}"),
             Self::InvalidLight { light } => {
-                write!(f, "light {light} has a NaN, infinite or negative parameter")
+                write!(
+                    f,
+                    "light {light} has a NaN, infinite or negative parameter, or a spot cone \
+                     outside 0 ≤ inner ≤ outer ≤ {}°",
+                    crate::scene::MAX_SPOT_ANGLE_DEGS
+                )
             }
             Self::InvalidTransform { instance } => {
                 write!(

@@ -66,6 +66,7 @@ pub mod raster_state;
 pub mod scene;
 pub mod shader_ops;
 pub mod shading;
+pub mod shadow;
 pub mod sprites;
 pub mod text;
 pub mod texture;
@@ -81,6 +82,7 @@ pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, save_obj, smooth_nor
 pub use program::{DynProgram, FragmentInput, NoParams, Program, VaryingBlock};
 pub use raster_state::{CullMode, DepthCompare, FrontFace, RasterState};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};
+pub use shadow::{LightClip, LightView, ShadowMaps, Shadows};
 pub use texture::{AddressMode, FilterMode, Texture, TextureId};
 pub use tone::ToneMapping;
 pub use uniforms::{FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, Vertex};

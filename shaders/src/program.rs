@@ -21,10 +21,11 @@ use std::sync::Arc;
 use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
 
 use crate::layout::{WgslMember, WgslStruct, WgslType};
+use crate::shadow::{ShadowMaps, ShadowUniform};
 use crate::texture::Texture;
 use crate::uniforms::{
-    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
-    Vertex,
+    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, LightUniform,
+    MAX_LIGHTS, Vertex,
 };
 
 /// Most `f32` lanes a program's varyings may occupy: 48 bytes, three
@@ -185,6 +186,25 @@ pub trait Program: Send + Sync + 'static {
         input: &FragmentInput,
     ) -> Color<LinearRgba>;
 
+    /// The fragment stage with the frame's shadow maps, for programs that
+    /// look shadows up (a `shadow_maps: &ShadowMaps` binding); the others
+    /// keep this default, [`fragment`](Program::fragment). `shader!`
+    /// implements both.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn fragment_with_shadows(
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &Self::Params,
+        textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
+        varyings: &Self::Varyings,
+        input: &FragmentInput,
+    ) -> Color<LinearRgba> {
+        let _ = shadow_maps;
+        Self::fragment(frame, instance, params, textures, varyings, input)
+    }
+
     /// The complete WGSL module: declarations, bindings, the translated
     /// functions and the entry points `vs_main` and `fs_main`.
     fn wgsl() -> String {
@@ -227,6 +247,31 @@ pub trait DynProgram: Send + Sync + 'static {
         instance: &InstanceUniforms,
         params: &[u8],
         textures: &[Arc<Texture>],
+        inputs: &[FragmentInput],
+        varyings: &[VaryingBlock],
+        out: &mut [Color<LinearRgba>],
+    ) {
+        self.shade_fragments_with_shadows(
+            frame,
+            instance,
+            params,
+            textures,
+            &ShadowMaps::NONE,
+            inputs,
+            varyings,
+            out,
+        );
+    }
+    /// [`shade_fragments`](DynProgram::shade_fragments) with the frame's
+    /// shadow maps (those the frame's shadow uniforms refer to).
+    #[allow(clippy::too_many_arguments)]
+    fn shade_fragments_with_shadows(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
         inputs: &[FragmentInput],
         varyings: &[VaryingBlock],
         out: &mut [Color<LinearRgba>],
@@ -284,12 +329,13 @@ impl<P: Program> DynProgram for Erased<P> {
             (clip, varyings.to_block())
         }));
     }
-    fn shade_fragments(
+    fn shade_fragments_with_shadows(
         &self,
         frame: &FrameUniforms,
         instance: &InstanceUniforms,
         params: &[u8],
         textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
         inputs: &[FragmentInput],
         varyings: &[VaryingBlock],
         out: &mut [Color<LinearRgba>],
@@ -303,7 +349,15 @@ impl<P: Program> DynProgram for Erased<P> {
         let params = read_params::<P>(params);
         for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
             let v = P::Varyings::from_block(v);
-            *o = P::fragment(frame, instance, &params, textures, &v, input);
+            *o = P::fragment_with_shadows(
+                frame,
+                instance,
+                &params,
+                textures,
+                shadow_maps,
+                &v,
+                input,
+            );
         }
         // Exposure and tone curve, as the WGSL `fs_main` applies them.
         if frame.tone_mapping != crate::tone::TONE_NONE || frame.exposure_scale != 1.0 {
@@ -321,10 +375,12 @@ pub fn wgsl_declarations() -> String {
         "// Generated from the Rust declarations in shaders/src; do not edit.\n\
          const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\n\
          const LIGHT_DIRECTIONAL: u32 = {LIGHT_DIRECTIONAL}u;\n\
-         const LIGHT_POINT: u32 = {LIGHT_POINT}u;\n\n{}\n{}\n{}\n{}\n\
+         const LIGHT_POINT: u32 = {LIGHT_POINT}u;\n\
+         const LIGHT_SPOT: u32 = {LIGHT_SPOT}u;\n\n{}\n{}\n{}\n{}\n{}\n\
          struct FragmentInput {{\n    position: vec2<f32>,\n    depth: f32,\n    front_facing: bool,\n}}\n",
         Vertex::declaration(),
         LightUniform::declaration(),
+        ShadowUniform::declaration(),
         FrameUniforms::declaration(),
         InstanceUniforms::declaration(),
     )
@@ -336,6 +392,7 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
     let mut declared: Vec<String> = [
         Vertex::declaration(),
         LightUniform::declaration(),
+        ShadowUniform::declaration(),
         FrameUniforms::declaration(),
         InstanceUniforms::declaration(),
     ]
@@ -358,6 +415,10 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
     );
     s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");
+    s.push_str(
+        "@group(0) @binding(1) var shadow_maps: texture_depth_2d_array;\n\
+         @group(0) @binding(2) var shadow_sampler: sampler_comparison;\n",
+    );
     s.push_str("@group(1) @binding(0) var<uniform> instance: InstanceUniforms;\n");
     if size_of::<P::Params>() > 0 {
         let _ = writeln!(

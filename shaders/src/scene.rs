@@ -11,10 +11,12 @@ use crate::error::SceneError;
 use crate::layout::GpuNormalMatrix;
 use crate::mesh::Mesh;
 use crate::program::{DynProgram, Erased, Program};
+use crate::shadow::{MAX_SHADOW_MAPS, NO_SHADOW, ShadowUniform, Shadows};
 use crate::texture::Texture;
 use crate::tone::ToneMapping;
 use crate::uniforms::{
-    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LightUniform, MAX_LIGHTS,
+    FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, LightUniform,
+    MAX_LIGHTS,
 };
 
 /// How a camera maps view space to clip space.
@@ -217,9 +219,46 @@ pub enum Light {
         /// Scale of `color`.
         intensity: f32,
     },
+    /// A point light shining into a cone: falling off as `1 / (1 + d²)`
+    /// like a point light, full within `inner_angle` of `direction`, none
+    /// beyond `outer_angle`, linear in the cosine in between.
+    Spot {
+        /// Where the light is.
+        position: Point3<World>,
+        /// The direction it shines.
+        direction: Dir3<World>,
+        /// Half-angle of the fully lit cone, in `[0, outer_angle]`.
+        inner_angle: Angle,
+        /// Half-angle of the cone, in `(0°, 85°]` (its shadow map is a
+        /// perspective of twice this field of view).
+        outer_angle: Angle,
+        /// Linear colour.
+        color: Color<LinearRgb>,
+        /// Scale of `color`.
+        intensity: f32,
+    },
 }
 
+/// The spot and shadow fields of a light that is not a spot light and has
+/// no shadow map.
+const NOT_SPOT: LightUniform = LightUniform {
+    position: Point3::ORIGIN,
+    kind: LIGHT_DIRECTIONAL,
+    to_light: Vec3::ZERO,
+    intensity: 0.0,
+    color: Color::<LinearRgb>::BLACK,
+    _pad: 0.0,
+    spot_cos_outer: -1.0,
+    spot_cos_inner: -1.0,
+    shadow: NO_SHADOW,
+    _pad_spot: 0.0,
+};
+
+/// Largest half-angle of a spot light's cone.
+pub const MAX_SPOT_ANGLE_DEGS: f32 = 85.0;
+
 impl Light {
+    /// The light as the shaders see it (no shadow map yet).
     fn uniform(&self) -> LightUniform {
         match *self {
             Light::Directional {
@@ -233,6 +272,7 @@ impl Light {
                 intensity,
                 color,
                 _pad: 0.0,
+                ..NOT_SPOT
             },
             Light::Point {
                 position,
@@ -245,6 +285,26 @@ impl Light {
                 intensity,
                 color,
                 _pad: 0.0,
+                ..NOT_SPOT
+            },
+            Light::Spot {
+                position,
+                direction,
+                inner_angle,
+                outer_angle,
+                color,
+                intensity,
+            } => LightUniform {
+                position,
+                kind: LIGHT_SPOT,
+                to_light: -direction.to_vec(),
+                intensity,
+                color,
+                _pad: 0.0,
+                spot_cos_outer: outer_angle.cos(),
+                spot_cos_inner: inner_angle.cos(),
+                shadow: NO_SHADOW,
+                _pad_spot: 0.0,
             },
         }
     }
@@ -260,6 +320,23 @@ impl Light {
                 intensity,
                 position,
             } => (color, intensity, position.is_finite()),
+            Light::Spot {
+                position,
+                direction,
+                inner_angle,
+                outer_angle,
+                color,
+                intensity,
+            } => {
+                let (inner, outer) = (inner_angle.as_degs(), outer_angle.as_degs());
+                let cone =
+                    inner >= 0.0 && inner <= outer && outer > 0.0 && outer <= MAX_SPOT_ANGLE_DEGS;
+                (
+                    color,
+                    intensity,
+                    position.is_finite() && direction.is_finite() && cone,
+                )
+            }
         };
         let c = color.to_array();
         pos_ok
@@ -493,6 +570,8 @@ pub struct Scene {
     /// the tone curve; finite, within ±[`MAX_EXPOSURE_EV`](crate::tone::MAX_EXPOSURE_EV);
     /// 0 by default.
     pub exposure: f32,
+    /// Which lights cast shadows ([`crate::shadow`]); none by default.
+    pub shadows: Shadows,
 }
 
 impl Scene {
@@ -507,6 +586,7 @@ impl Scene {
             clear_color: Color::<LinearRgba>::new(0.0, 0.0, 0.0, 1.0),
             tone_mapping: ToneMapping::None,
             exposure: 0.0,
+            shadows: Shadows::default(),
         }
     }
     /// Adds an instance.
@@ -516,6 +596,13 @@ impl Scene {
     }
     /// Adds a light.
     pub fn add_light(&mut self, light: Light) -> &mut Self {
+        self.lights.push(light);
+        self
+    }
+    /// Adds a light that casts shadows (a directional or spot light; see
+    /// [`Shadows`]).
+    pub fn add_shadowed_light(&mut self, light: Light) -> &mut Self {
+        self.shadows.lights.push(self.lights.len());
         self.lights.push(light);
         self
     }
@@ -545,6 +632,7 @@ impl Scene {
         if let Some(light) = self.lights.iter().position(|l| !l.is_valid()) {
             return Err(SceneError::InvalidLight { light });
         }
+        self.shadows.validate(&self.lights)?;
         for (i, inst) in self.instances.iter().enumerate() {
             if inst.transform.normal_matrix().is_none() || !inst.transform.is_finite() {
                 return Err(SceneError::InvalidTransform { instance: i });
@@ -583,6 +671,22 @@ impl Scene {
         for (slot, light) in lights.iter_mut().zip(&self.lights) {
             *slot = light.uniform();
         }
+        // Shadow maps, packed: the map of `self.shadows.lights[k]` is entry
+        // `shadow_count` if its light camera could be built.
+        let mut shadows = [<ShadowUniform as bytemuck::Zeroable>::zeroed(); MAX_SHADOW_MAPS];
+        let mut shadow_count = 0u32;
+        if !self.shadows.lights.is_empty() {
+            let bounds = crate::shadow::caster_bounds(&self.instances);
+            for &i in &self.shadows.lights {
+                if let Some(u) =
+                    crate::shadow::shadow_uniform(&self.lights[i], &bounds, &self.shadows)
+                {
+                    shadows[shadow_count as usize] = u;
+                    lights[i].shadow = shadow_count;
+                    shadow_count += 1;
+                }
+            }
+        }
         Ok(FrameUniforms {
             world_to_clip: self.camera.world_to_clip()?,
             camera_position: self.camera.position,
@@ -594,6 +698,11 @@ impl Scene {
             tone_mapping: self.tone_mapping.code(),
             _pad_tone0: 0.0,
             _pad_tone1: 0.0,
+            shadow_count,
+            _pad_shadow0: 0.0,
+            _pad_shadow1: 0.0,
+            _pad_shadow2: 0.0,
+            shadows,
         })
     }
     /// The uniforms of every instance under `world_to_clip`, in order.

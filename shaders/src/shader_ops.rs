@@ -14,7 +14,7 @@
 
 use core::ops::Mul;
 
-use typed_math::{AffineFrame, Clip, ClipPoint, Color, LinearRgb, LinearRgba, Mat4, Transform};
+use typed_math::{AffineFrame, ClipOf, ClipPointOf, Color, LinearRgb, LinearRgba, Mat4, Transform};
 use typed_math::{Dir3, Normal3, Point2, Point3, Vec2, Vec3};
 
 use crate::layout::GpuNormalMatrix;
@@ -142,15 +142,20 @@ impl<S: AffineFrame, D: AffineFrame> MatrixOps<S, D> for Mat4<S, D> {
     }
 }
 
-/// Projecting with a `Mat4<S, Clip>` in a shader.
+/// Projecting with a `Mat4<S, ClipOf<V>>` in a shader: into the clip space
+/// of the camera whose view frame is `V` (the main camera's `Clip`, or a
+/// shadow-casting light's [`LightClip`](crate::shadow::LightClip)).
 pub trait Projection<S> {
+    /// The clip-space point type of the camera.
+    type Clip;
     /// The point `p` in homogeneous clip space.
-    fn project(self, p: Point3<S>) -> ClipPoint;
+    fn project(self, p: Point3<S>) -> Self::Clip;
 }
 
-impl<S: AffineFrame> Projection<S> for Mat4<S, Clip> {
+impl<S: AffineFrame, V> Projection<S> for Mat4<S, ClipOf<V>> {
+    type Clip = ClipPointOf<V>;
     #[inline(always)]
-    fn project(self, p: Point3<S>) -> ClipPoint {
+    fn project(self, p: Point3<S>) -> ClipPointOf<V> {
         self.transform(p)
     }
 }

@@ -7,6 +7,7 @@ use typed_math::{
 
 use crate::Uv;
 use crate::layout::GpuNormalMatrix;
+use crate::shadow::{MAX_SHADOW_MAPS, ShadowUniform};
 
 /// Most lights a scene may have (the size of the uniform light array).
 pub const MAX_LIGHTS: usize = 8;
@@ -15,6 +16,8 @@ pub const MAX_LIGHTS: usize = 8;
 pub const LIGHT_DIRECTIONAL: u32 = 0;
 /// `LightUniform::kind` of a point light.
 pub const LIGHT_POINT: u32 = 1;
+/// `LightUniform::kind` of a spot light.
+pub const LIGHT_SPOT: u32 = 2;
 
 crate::wgsl_vertex! {
     /// One mesh vertex as both backends consume it.
@@ -33,11 +36,12 @@ crate::wgsl_vertex! {
 crate::wgsl_struct! {
     /// One light, in world space.
     pub struct LightUniform {
-        /// Position of a point light.
+        /// Position of a point or spot light.
         pub position: Point3<World>,
-        /// [`LIGHT_DIRECTIONAL`] or [`LIGHT_POINT`].
+        /// [`LIGHT_DIRECTIONAL`], [`LIGHT_POINT`] or [`LIGHT_SPOT`].
         pub kind: u32,
-        /// Unit direction *towards* a directional light.
+        /// Unit direction *towards* a directional light; for a spot light,
+        /// the opposite of the direction it shines.
         pub to_light: Vec3<World>,
         /// Scale applied to `color`.
         pub intensity: f32,
@@ -45,6 +49,15 @@ crate::wgsl_struct! {
         pub color: Color<LinearRgb>,
         /// Explicit padding to WGSL's 16-byte struct alignment.
         pub _pad: f32,
+        /// Cosine of a spot light's outer half-angle (no light beyond it).
+        pub spot_cos_outer: f32,
+        /// Cosine of a spot light's inner half-angle (full light within it).
+        pub spot_cos_inner: f32,
+        /// Index of the light's shadow map in `FrameUniforms::shadows`, or
+        /// [`NO_SHADOW`](crate::shadow::NO_SHADOW).
+        pub shadow: u32,
+        /// Explicit padding to WGSL's 16-byte struct size.
+        pub _pad_spot: f32,
     }
 }
 
@@ -71,6 +84,17 @@ crate::wgsl_struct! {
         pub _pad_tone0: f32,
         /// Explicit padding to WGSL's 16-byte struct size.
         pub _pad_tone1: f32,
+        /// How many entries of `shadows` are in use.
+        pub shadow_count: u32,
+        /// Explicit padding before the shadow array.
+        pub _pad_shadow0: f32,
+        /// Explicit padding before the shadow array.
+        pub _pad_shadow1: f32,
+        /// Explicit padding before the shadow array.
+        pub _pad_shadow2: f32,
+        /// The shadow maps ([`crate::shadow`]); entries past `shadow_count`
+        /// are ignored.
+        pub shadows: [ShadowUniform; MAX_SHADOW_MAPS],
     }
 }
 

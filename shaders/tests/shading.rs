@@ -23,6 +23,10 @@ fn directional(to_light: Vec3<World>, intensity: f32) -> LightUniform {
         intensity,
         color: Color::<LinearRgb>::WHITE,
         _pad: 0.0,
+        spot_cos_outer: -1.0,
+        spot_cos_inner: -1.0,
+        shadow: shaders::shadow::NO_SHADOW,
+        _pad_spot: 0.0,
     }
 }
 
@@ -34,6 +38,10 @@ fn point(position: Point3<World>, intensity: f32) -> LightUniform {
         intensity,
         color: Color::<LinearRgb>::WHITE,
         _pad: 0.0,
+        spot_cos_outer: -1.0,
+        spot_cos_inner: -1.0,
+        shadow: shaders::shadow::NO_SHADOW,
+        _pad_spot: 0.0,
     }
 }
 
@@ -51,6 +59,11 @@ fn frame(camera: Point3<World>, ambient: f32, lights: &[LightUniform]) -> FrameU
         tone_mapping: shaders::tone::TONE_NONE,
         _pad_tone0: 0.0,
         _pad_tone1: 0.0,
+        shadow_count: 0,
+        _pad_shadow0: 0.0,
+        _pad_shadow1: 0.0,
+        _pad_shadow2: 0.0,
+        shadows: [bytemuck::Zeroable::zeroed(); shaders::shadow::MAX_SHADOW_MAPS],
     }
 }
 

@@ -15,6 +15,7 @@ use shaders::{
 
 use crate::error::DrawError;
 use crate::pipeline::Rasterizer;
+use crate::shadow_pass::ShadowPass;
 use crate::state::PipelineState;
 use crate::stats::Stats;
 use crate::target::{ColorFormat, Target};
@@ -89,6 +90,7 @@ pub struct SoftBackend {
     raster: Rasterizer<VaryingBlock>,
     target: Option<Target>,
     vertices: HashMap<MeshId, Arc<Vec<Vertex>>>,
+    shadows: ShadowPass,
     last_stats: Stats,
 }
 
@@ -112,10 +114,12 @@ impl SoftBackend {
             raster,
             target: None,
             vertices: HashMap::new(),
+            shadows: ShadowPass::default(),
             last_stats: Stats::default(),
         }
     }
-    /// Counters of the last frame, summed over its draw calls.
+    /// Counters of the last frame, summed over its draw calls (the main
+    /// pass; shadow depth passes are not counted).
     pub fn last_stats(&self) -> Stats {
         self.last_stats
     }
@@ -136,6 +140,10 @@ impl SoftBackend {
         let in_scene: std::collections::HashSet<MeshId> =
             scene.instances.iter().map(|i| i.mesh.id()).collect();
         self.vertices.retain(|id, _| in_scene.contains(id));
+        // The shadow maps first (depth from each shadow-casting light).
+        let shadow_maps =
+            self.shadows
+                .render(&mut self.raster, scene, &frame, &mut self.vertices)?;
         let mut stats = Stats::default();
         for (instance, uniforms) in scene.instances.iter().zip(&instances) {
             let vertices = self
@@ -154,11 +162,12 @@ impl SoftBackend {
                 instance.mesh.indices(),
                 |batch, out| program.shade_vertices(&frame, uniforms, params, batch, out),
                 |inputs, varyings, out| {
-                    program.shade_fragments(
+                    program.shade_fragments_with_shadows(
                         &frame,
                         uniforms,
                         params,
                         &material.textures,
+                        shadow_maps,
                         inputs,
                         varyings,
                         out,

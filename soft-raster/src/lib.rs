@@ -24,6 +24,7 @@ mod merge;
 pub mod pipeline;
 mod raster;
 mod setup;
+mod shadow_pass;
 pub mod state;
 mod stats;
 mod target;

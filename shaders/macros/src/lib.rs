@@ -54,6 +54,8 @@ enum ParamKind {
     Instance,
     Material,
     Texture(usize),
+    /// The frame's shadow maps (`shadow_maps: &ShadowMaps`).
+    Shadows,
     Value,
     Input,
 }
@@ -363,6 +365,16 @@ fn function(
                     textures.push(name.clone());
                     ParamKind::Texture(textures.len() - 1)
                 }
+                (_, Some("ShadowMaps")) => {
+                    if name != "shadow_maps" {
+                        return Err(syn::Error::new_spanned(
+                            &pt.pat,
+                            "the shadow-map binding is named `shadow_maps` (one per frame, \
+                             a module-scope variable in WGSL)",
+                        ));
+                    }
+                    ParamKind::Shadows
+                }
                 ("frame", _) => ParamKind::Frame,
                 ("instance", _) => ParamKind::Instance,
                 ("material", _) => {
@@ -381,6 +393,7 @@ fn function(
             bindings.push(Binding {
                 name: ident(&name),
                 texture: matches!(kind, ParamKind::Texture(_)),
+                shadow: matches!(kind, ParamKind::Shadows),
             });
             kinds.push(kind);
         } else {
@@ -469,6 +482,12 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
             "vertex stages cannot sample textures (textureSample needs fragment derivatives)",
         ));
     }
+    if v.params.iter().any(|k| matches!(k, ParamKind::Shadows)) {
+        return Err(syn::Error::new_spanned(
+            &v.name,
+            "vertex stages cannot look up shadow maps (the CPU backend has them in fragment stages only)",
+        ));
+    }
     let values = v
         .params
         .iter()
@@ -496,7 +515,7 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
         (None, None) => quote!(::shaders::NoParams),
     };
     let varyings = v.varyings.as_ref().expect("checked");
-    let args = |info: &EntryInfo, value: Tokens| -> Vec<Tokens> {
+    let args = |info: &EntryInfo, value: Tokens, shadows: Tokens| -> Vec<Tokens> {
         info.params
             .iter()
             .map(|k| match k {
@@ -504,13 +523,39 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
                 ParamKind::Instance => quote!(instance),
                 ParamKind::Material => quote!(params),
                 ParamKind::Texture(i) => quote!(&textures[#i]),
+                ParamKind::Shadows => shadows.clone(),
                 ParamKind::Value => value.clone(),
                 ParamKind::Input => quote!(*input),
             })
             .collect()
     };
-    let vargs = args(v, quote!(*vertex));
-    let fargs = args(f, quote!(*varyings));
+    // Without the frame's maps (`Program::fragment`) a lookup finds no map
+    // and is lit.
+    let no_maps = quote!(&::shaders::shadow::ShadowMaps::NONE);
+    let vargs = args(v, quote!(*vertex), no_maps.clone());
+    let fargs = args(f, quote!(*varyings), no_maps);
+    let uses_shadows = f.params.iter().any(|k| matches!(k, ParamKind::Shadows));
+    let fname_tokens = &f.name;
+    let with_shadows = if uses_shadows {
+        let sargs = args(f, quote!(*varyings), quote!(shadow_maps));
+        quote! {
+            #[inline(always)]
+            #[allow(unused_variables)]
+            fn fragment_with_shadows(
+                frame: &::shaders::FrameUniforms,
+                instance: &::shaders::InstanceUniforms,
+                params: &Self::Params,
+                textures: &[::std::sync::Arc<::shaders::Texture>],
+                shadow_maps: &::shaders::shadow::ShadowMaps,
+                varyings: &Self::Varyings,
+                input: &::shaders::FragmentInput,
+            ) -> ::shaders::typed_math::Color<::shaders::typed_math::LinearRgba> {
+                self::#fname_tokens(#(#sargs),*)
+            }
+        }
+    } else {
+        Tokens::new()
+    };
     let (vname, fname) = (&v.name, &f.name);
     let (vwgsl, fwgsl) = (ident(&vname.to_string()), ident(&fname.to_string()));
     let textures = &f.textures;
@@ -555,6 +600,7 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
             ) -> ::shaders::typed_math::Color<::shaders::typed_math::LinearRgba> {
                 self::#fname(#(#fargs),*)
             }
+            #with_shadows
         }
     })
 }

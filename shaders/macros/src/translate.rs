@@ -19,6 +19,9 @@ pub struct Binding {
     pub name: String,
     /// Whether the binding is a texture (sampled with `.sample(uv)`).
     pub texture: bool,
+    /// Whether the binding is the frame's shadow maps (looked up with
+    /// `.compare(layer, uv, reference)`).
+    pub shadow: bool,
 }
 
 /// What the translator knows while it walks one function.
@@ -900,6 +903,27 @@ fn method(
         let uv = expr(cx, &m.args[0], pre, indent)?;
         let t = &b.name;
         return Ok(format!("textureSample({t}, {t}_sampler, {uv})"));
+    }
+    // `.compare(layer, uv, reference)` on the shadow maps: 2×2 PCF by the
+    // comparison sampler (the `Level` form is allowed in non-uniform
+    // control flow).
+    if name == "compare"
+        && let Expr::Path(p) = &*m.receiver
+        && let Some(id) = p.path.get_ident()
+        && let Some(b) = cx.binding(&id.to_string()).cloned()
+        && b.shadow
+    {
+        if m.args.len() != 3 {
+            return err(
+                m,
+                "`.compare(layer, uv, reference)` takes a map index, texture coordinates and a reference depth",
+            );
+        }
+        let a = args(cx, m.args.iter(), pre, indent)?;
+        return Ok(format!(
+            "textureSampleCompareLevel({}, shadow_sampler, {}, {}, {})",
+            b.name, a[1], a[0], a[2]
+        ));
     }
     let recv = expr(cx, &m.receiver, pre, indent)?;
     let a = args(cx, m.args.iter(), pre, indent)?;

@@ -19,7 +19,7 @@ impl WgslTy {
 }
 
 const SUPPORTED: &str = "supported types: f32, u32, i32, bool, Point2/Point3/Vec2/Vec3/Normal3/Dir3<F>, \
-     ClipPoint, Color<LinearRgb>, Color<LinearRgba>, Mat4<S, D>, GpuNormalMatrix<S, D>, \
+     ClipPoint, ClipPointOf<V>, Color<LinearRgb>, Color<LinearRgba>, Mat4<S, D>, GpuNormalMatrix<S, D>, \
      arrays [T; N], and structs declared with wgsl_struct!/varyings! or in a shader! module";
 
 fn last_segment(ty: &Type) -> Option<&syn::PathSegment> {
@@ -66,7 +66,7 @@ pub fn wgsl_type(ty: &Type) -> syn::Result<WgslTy> {
         "f32" | "u32" | "i32" | "bool" => builtin(&name),
         "Point3" | "Vec3" | "Normal3" | "Dir3" => builtin("vec3<f32>"),
         "Point2" | "Vec2" => builtin("vec2<f32>"),
-        "ClipPoint" => builtin("vec4<f32>"),
+        "ClipPoint" | "ClipPointOf" => builtin("vec4<f32>"),
         "Mat4" => builtin("mat4x4<f32>"),
         "GpuNormalMatrix" => builtin("mat3x3<f32>"),
         "Color" => match first_generic_name(seg).as_deref() {

@@ -1,10 +1,13 @@
 //! Lighting shared by the lit models: zero-safe normalization and the sum
-//! of the Lambert and Blinn–Phong terms over the scene's lights.
+//! of the Lambert and Blinn–Phong terms over the scene's lights, with or
+//! without their shadow maps.
 
 crate::shader! {
+    #![uses(crate::shadow)]
     use typed_math::{Color, LinearRgb, Normal3, Point3, Vec3, World};
     use crate::shader_ops::prelude::*;
-    use crate::uniforms::{FrameUniforms, InstanceUniforms, LIGHT_POINT, MAX_LIGHTS};
+    use crate::shadow::{shadow_visibility, ShadowMaps};
+    use crate::uniforms::{FrameUniforms, InstanceUniforms, LIGHT_POINT, LIGHT_SPOT, MAX_LIGHTS};
 
     /// The summed light arriving at a surface point.
     pub struct Lighting {
@@ -29,8 +32,60 @@ crate::shader! {
         safe_normalize(n.to_vec())
     }
 
+    /// One light as it arrives at a surface point.
+    pub struct LightSample {
+        /// Radiance arriving (colour · intensity, with falloff and cone).
+        pub radiance: Color<LinearRgb>,
+        /// Unit direction from the point to the light.
+        pub to_light: Vec3<World>,
+    }
+
+    /// Light `i` of the frame at world position `p`: point and spot lights
+    /// fall off as `1 / (1 + d²)`; a spot light's cone scales it by
+    /// `clamp((cos α − cos outer) / (cos inner − cos outer), 0, 1)`, with α
+    /// the angle between its axis and the ray to `p`.
+    pub fn sample_light(frame: &FrameUniforms, i: u32, p: Point3<World>) -> LightSample {
+        let light = frame.lights[i as usize];
+        let mut radiance = light.color * light.intensity;
+        let mut l = light.to_light;
+        if light.kind == LIGHT_POINT || light.kind == LIGHT_SPOT {
+            let d = light.position - p;
+            l = safe_normalize(d);
+            radiance /= 1.0 + d.dot(d);
+        }
+        if light.kind == LIGHT_SPOT {
+            let cos = l.dot(light.to_light);
+            let width = (light.spot_cos_inner - light.spot_cos_outer).max(0.0001);
+            radiance *= ((cos - light.spot_cos_outer) / width).clamp(0.0, 1.0);
+        }
+        LightSample { radiance, to_light: l }
+    }
+
+    /// `lighting` plus the Lambert (and, `with_specular`, Blinn–Phong)
+    /// terms of one light sample at unit normal `n`.
+    pub fn add_light(
+        instance: &InstanceUniforms,
+        lighting: Lighting,
+        light: LightSample,
+        n: Vec3<World>,
+        to_eye: Vec3<World>,
+        with_specular: bool,
+    ) -> Lighting {
+        let mut result = lighting;
+        let n_dot_l = n.dot(light.to_light).max(0.0);
+        result.diffuse += light.radiance * n_dot_l;
+        if with_specular && n_dot_l > 0.0 {
+            let h = safe_normalize(light.to_light + to_eye);
+            let n_dot_h = n.dot(h).max(0.0);
+            if n_dot_h > 0.0 {
+                result.specular += light.radiance * n_dot_h.powf(instance.shininess);
+            }
+        }
+        result
+    }
+
     /// Lights world position `p` with unit normal `n` (as a vector, zero if
-    /// the interpolated normal vanished).
+    /// the interpolated normal vanished), without shadows.
     pub fn light_surface(
         frame: &FrameUniforms,
         instance: &InstanceUniforms,
@@ -45,23 +100,35 @@ crate::shader! {
         let to_eye = safe_normalize(frame.camera_position - p);
         let count = frame.light_count.min(MAX_LIGHTS as u32);
         for i in 0..count {
-            let light = frame.lights[i as usize];
-            let mut radiance = light.color * light.intensity;
-            let mut l = light.to_light;
-            if light.kind == LIGHT_POINT {
-                let d = light.position - p;
-                l = safe_normalize(d);
-                radiance /= 1.0 + d.dot(d);
+            let light = sample_light(frame, i, p);
+            result = add_light(instance, result, light, n, to_eye, with_specular);
+        }
+        result
+    }
+
+    /// [`light_surface`] with each shadow-casting light scaled by its
+    /// [`shadow_visibility`] at `p` (lights without a map are unchanged,
+    /// bit for bit).
+    pub fn light_surface_shadowed(
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        shadow_maps: &ShadowMaps,
+        p: Point3<World>,
+        n: Vec3<World>,
+        with_specular: bool,
+    ) -> Lighting {
+        let mut result = Lighting {
+            diffuse: Color::<LinearRgb>::BLACK,
+            specular: Color::<LinearRgb>::BLACK,
+        };
+        let to_eye = safe_normalize(frame.camera_position - p);
+        let count = frame.light_count.min(MAX_LIGHTS as u32);
+        for i in 0..count {
+            let mut light = sample_light(frame, i, p);
+            if n.dot(light.to_light) > 0.0 {
+                light.radiance *= shadow_visibility(frame, shadow_maps, i, p, n, light.to_light);
             }
-            let n_dot_l = n.dot(l).max(0.0);
-            result.diffuse += radiance * n_dot_l;
-            if with_specular && n_dot_l > 0.0 {
-                let h = safe_normalize(l + to_eye);
-                let n_dot_h = n.dot(h).max(0.0);
-                if n_dot_h > 0.0 {
-                    result.specular += radiance * n_dot_h.powf(instance.shininess);
-                }
-            }
+            result = add_light(instance, result, light, n, to_eye, with_specular);
         }
         result
     }

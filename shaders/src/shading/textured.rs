@@ -4,7 +4,8 @@ crate::shader! {
     #![uses(super::surface, super::lighting)]
     use typed_math::{ClipPoint, Color, LinearRgba};
     use super::surface::{surface_vertex, SurfaceVaryings};
-    use super::lighting::{light_surface, unit_normal};
+    use super::lighting::{light_surface_shadowed, unit_normal};
+    use crate::shadow::ShadowMaps;
     use crate::{FrameUniforms, InstanceUniforms, Texture, Vertex};
 
     /// The standard vertex stage.
@@ -19,12 +20,13 @@ crate::shader! {
         frame: &FrameUniforms,
         instance: &InstanceUniforms,
         albedo_map: &Texture,
+        shadow_maps: &ShadowMaps,
         v: SurfaceVaryings,
     ) -> Color<LinearRgba> {
         let texel = albedo_map.sample(v.uv);
         let albedo = texel * instance.base_color * v.color;
         let n = unit_normal(v.world_normal);
-        let light = light_surface(frame, instance, v.world_position, n, false);
+        let light = light_surface_shadowed(frame, instance, shadow_maps, v.world_position, n, false);
         (albedo.without_alpha() * (frame.ambient + light.diffuse)).with_alpha(albedo.a())
     }
 }
