@@ -66,9 +66,11 @@ pub mod raster_state;
 pub mod scene;
 pub mod shader_ops;
 pub mod shading;
+pub mod shadow;
 pub mod sprites;
 pub mod text;
 pub mod texture;
+pub mod tone;
 pub mod uniforms;
 pub mod writing_shaders;
 
@@ -80,7 +82,9 @@ pub use mesh::{Mesh, MeshId, generate, load_obj, parse_obj, save_obj, smooth_nor
 pub use program::{DynProgram, FragmentInput, NoParams, Program, VaryingBlock};
 pub use raster_state::{CullMode, DepthCompare, FrontFace, RasterState};
 pub use scene::{Blend, Camera, Instance, Light, Material, Projection, Scene, Shading};
+pub use shadow::{LightClip, LightView, ShadowMaps, Shadows};
 pub use texture::{AddressMode, FilterMode, Texture, TextureId};
+pub use tone::ToneMapping;
 pub use uniforms::{FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, Vertex};
 
 typed_math::frame! {
