@@ -13,6 +13,7 @@ pub mod metrics;
 pub mod overlay;
 pub mod particles;
 pub mod scenes;
+pub mod texture_scenes;
 
 /// The backend the `gpu` / `soft` cargo features select: the GPU backend
 /// when `gpu` is on, else the CPU backend. A user's crate can copy this

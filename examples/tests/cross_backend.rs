@@ -70,14 +70,7 @@ fn check(name: &str, min_covered: f64) -> Option<Metrics> {
 
 /// Renders `scene` on both backends and checks it as [`check`] does.
 fn check_scene(name: &str, scene: &shaders::Scene, min_covered: f64) -> Option<Metrics> {
-    let gpu = gpu()?;
-    let cpu_image = SoftBackend::new().render(scene).expect("CPU render");
-    let gpu_image = gpu
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .render(scene)
-        .expect("GPU render");
-    let metrics = compare(&cpu_image, &gpu_image, scene.clear_color.to_srgb8()).expect("same size");
+    let (cpu_image, gpu_image, metrics) = render_both(scene)?;
     println!("{name}: {metrics}");
     if metrics.differing > MAX_DIFFERING
         || metrics.coverage_mismatch > MAX_COVERAGE_MISMATCH
@@ -102,6 +95,19 @@ fn check_scene(name: &str, scene: &shaders::Scene, min_covered: f64) -> Option<M
         );
     }
     Some(metrics)
+}
+
+/// `scene` rendered by both backends, and how they differ.
+fn render_both(scene: &shaders::Scene) -> Option<(shaders::Image, shaders::Image, Metrics)> {
+    let gpu = gpu()?;
+    let cpu_image = SoftBackend::new().render(scene).expect("CPU render");
+    let gpu_image = gpu
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .render(scene)
+        .expect("GPU render");
+    let metrics = compare(&cpu_image, &gpu_image, scene.clear_color.to_srgb8()).expect("same size");
+    Some((cpu_image, gpu_image, metrics))
 }
 
 macro_rules! scene_tests {
@@ -418,4 +424,26 @@ fn random_scenes_agree() {
             );
         }
     }
+}
+
+/// The minified checker on a grazing floor: with trilinear filtering
+/// (mip chain from the CPU on both backends, level of detail from quad
+/// derivatives on the CPU) the backends agree within the common
+/// tolerance; bilinear filtering of the same floor, which aliases, is
+/// measured beside it and disagrees more.
+#[test]
+fn grazing_checker_trilinear() {
+    use examples::texture_scenes::grazing_checker;
+    use shaders::FilterMode;
+    let trilinear = grazing_checker(WIDTH, HEIGHT, FilterMode::Trilinear).expect("scene builds");
+    let Some(with_mips) = check_scene("grazing_checker_trilinear", &trilinear, 0.3) else {
+        return;
+    };
+    let bilinear = grazing_checker(WIDTH, HEIGHT, FilterMode::Bilinear).expect("scene builds");
+    let (_, _, without) = render_both(&bilinear).expect("the GPU rendered the trilinear scene");
+    println!("grazing_checker_bilinear: {without}");
+    assert!(
+        without.differing > with_mips.differing,
+        "bilinear {without} vs trilinear {with_mips}"
+    );
 }

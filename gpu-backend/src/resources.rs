@@ -131,9 +131,17 @@ impl Resources {
     }
 }
 
-/// Uploads `texture` (sRGB8) with its sampler.
+/// Uploads `texture` (sRGB8) with its sampler: under trilinear filtering
+/// with the mip chain the CPU generated (so both backends filter the same
+/// texels), else the base level alone.
 fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> GpuTexture {
     let image = texture.image();
+    let trilinear = texture.filter() == FilterMode::Trilinear;
+    let levels = if trilinear { texture.level_count() } else { 1 };
+    let mut bytes = Vec::new();
+    for level in (0..levels).filter_map(|k| texture.level(k)) {
+        bytes.extend_from_slice(level.as_bytes());
+    }
     let size = wgpu::Extent3d {
         width: image.width(),
         height: image.height(),
@@ -144,7 +152,7 @@ fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> GpuT
         &wgpu::TextureDescriptor {
             label: Some("material texture"),
             size,
-            mip_level_count: 1,
+            mip_level_count: levels,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: wgpu::TextureFormat::Rgba8UnormSrgb,
@@ -152,11 +160,16 @@ fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> GpuT
             view_formats: &[],
         },
         wgpu::util::TextureDataOrder::LayerMajor,
-        image.as_bytes(),
+        &bytes,
     );
     let filter = match texture.filter() {
         FilterMode::Nearest => wgpu::FilterMode::Nearest,
-        FilterMode::Bilinear => wgpu::FilterMode::Linear,
+        FilterMode::Bilinear | FilterMode::Trilinear => wgpu::FilterMode::Linear,
+    };
+    let mipmap_filter = if trilinear {
+        wgpu::MipmapFilterMode::Linear
+    } else {
+        wgpu::MipmapFilterMode::Nearest
     };
     let address = match texture.address() {
         AddressMode::Repeat => wgpu::AddressMode::Repeat,
@@ -169,6 +182,7 @@ fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> GpuT
         address_mode_w: address,
         mag_filter: filter,
         min_filter: filter,
+        mipmap_filter,
         ..Default::default()
     });
     GpuTexture {

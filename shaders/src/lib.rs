@@ -54,6 +54,7 @@ pub use shader_macros::shader;
 pub use typed_math;
 
 pub mod backend;
+pub mod derivatives;
 pub mod error;
 mod id;
 pub mod image;
@@ -61,6 +62,7 @@ pub mod layout;
 pub mod limits;
 pub mod lines;
 pub mod mesh;
+pub mod mipmap;
 pub mod program;
 pub mod raster_state;
 pub mod scene;
@@ -73,6 +75,7 @@ pub mod uniforms;
 pub mod writing_shaders;
 
 pub use backend::Backend;
+pub use derivatives::QuadNeighbours;
 pub use error::{ImageError, MeshError, ObjError, RenderError, SceneError, SizeProblem};
 pub use image::Image;
 pub use limits::DecodeLimits;

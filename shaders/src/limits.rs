@@ -17,7 +17,9 @@
 //! that is lower. Memory is bounded by these numbers: a decoded PNG needs
 //! at most `4 · max_pixels` bytes for its pixels (256 MiB by default) plus
 //! the decoder's working memory; a texture adds 16 bytes a texel (its
-//! linear copy for the CPU sampler); the CPU backend's target is 8 bytes a
+//! linear copy for the CPU sampler) and its mip chain, fewer than
+//! `w·h / 3 + 2·max(w, h)` texels at 20 bytes each (see
+//! [`mipmap`](crate::mipmap)); the CPU backend's target is 8 bytes a
 //! pixel (colour and depth) plus the 4 of the output image. Every one of
 //! these allocations is fallible: too little memory is an
 //! [`ImageError::OutOfMemory`](crate::ImageError::OutOfMemory) (or the

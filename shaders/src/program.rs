@@ -20,6 +20,7 @@ use std::sync::Arc;
 
 use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
 
+use crate::derivatives::{QuadNeighbours, quad_of, record_quad, replay};
 use crate::layout::{WgslMember, WgslStruct, WgslType};
 use crate::texture::Texture;
 use crate::uniforms::{
@@ -231,6 +232,35 @@ pub trait DynProgram: Send + Sync + 'static {
         varyings: &[VaryingBlock],
         out: &mut [Color<LinearRgba>],
     );
+    /// Whether the fragment stage with `textures` bound needs the quad
+    /// neighbours of its fragments ([`shade_fragments_quads`](DynProgram::shade_fragments_quads)):
+    /// true when a texture reads mip levels, whose level of detail comes
+    /// from derivatives (see [`derivatives`](crate::derivatives)). Other
+    /// programs are shaded by [`shade_fragments`](DynProgram::shade_fragments)
+    /// and pay nothing.
+    fn needs_quads(&self, textures: &[Arc<Texture>]) -> bool {
+        let _ = textures;
+        false
+    }
+    /// [`shade_fragments`](DynProgram::shade_fragments) with `quads[i]`, the
+    /// rest of fragment `i`'s 2 × 2 quad, so that texture samples get
+    /// GPU-like derivatives (the record and replay steps of
+    /// [`derivatives`](crate::derivatives)). The default ignores `quads`.
+    #[allow(clippy::too_many_arguments)]
+    fn shade_fragments_quads(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        textures: &[Arc<Texture>],
+        inputs: &[FragmentInput],
+        varyings: &[VaryingBlock],
+        quads: &[QuadNeighbours<VaryingBlock>],
+        out: &mut [Color<LinearRgba>],
+    ) {
+        let _ = quads;
+        self.shade_fragments(frame, instance, params, textures, inputs, varyings, out);
+    }
 }
 
 /// The [`DynProgram`] of `P`.
@@ -304,6 +334,41 @@ impl<P: Program> DynProgram for Erased<P> {
         for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
             let v = P::Varyings::from_block(v);
             *o = P::fragment(frame, instance, &params, textures, &v, input);
+        }
+    }
+    fn needs_quads(&self, textures: &[Arc<Texture>]) -> bool {
+        !P::TEXTURES.is_empty() && textures.iter().any(|t| t.uses_mipmaps())
+    }
+    fn shade_fragments_quads(
+        &self,
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &[u8],
+        textures: &[Arc<Texture>],
+        inputs: &[FragmentInput],
+        varyings: &[VaryingBlock],
+        quads: &[QuadNeighbours<VaryingBlock>],
+        out: &mut [Color<LinearRgba>],
+    ) {
+        if textures.len() < P::TEXTURES.len() || quads.len() != inputs.len() {
+            self.shade_fragments(frame, instance, params, textures, inputs, varyings, out);
+            return;
+        }
+        let params = read_params::<P>(params);
+        // Consecutive fragments of one quad (a row's pixel pairs) share
+        // its recorded derivatives.
+        let mut recorded = None;
+        for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
+            let key = quad_of(input.position);
+            if recorded != Some(key) {
+                record_quad(|lane| {
+                    let v = P::Varyings::from_block(&quad.varyings[lane]);
+                    let _ = P::fragment(frame, instance, &params, textures, &v, &quad.inputs[lane]);
+                });
+                recorded = Some(key);
+            }
+            let v = P::Varyings::from_block(v);
+            *o = replay(|| P::fragment(frame, instance, &params, textures, &v, input));
         }
     }
 }

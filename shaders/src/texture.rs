@@ -1,5 +1,6 @@
 //! Textures with sampler settings, and the CPU sampler that matches a GPU
-//! sampler on an `Rgba8UnormSrgb` texture.
+//! sampler on an `Rgba8UnormSrgb` texture (trilinear filtering included:
+//! its level of detail comes from [`derivatives`](crate::derivatives)).
 
 use typed_math::{Color, LinearRgba, Point2};
 
@@ -7,6 +8,7 @@ use crate::Uv;
 use crate::error::ImageError;
 use crate::image::{Image, check_side, try_with_capacity};
 use crate::limits::MAX_TEXTURE_SIDE;
+use crate::mipmap::{self, MipLevel};
 
 /// How texels are combined between texel centres.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -17,6 +19,13 @@ pub enum FilterMode {
     /// (centres at `(i + 0.5) / size`), in linear light.
     #[default]
     Bilinear,
+    /// Bilinear within the two mip levels nearest the level of detail and
+    /// linear between them (`mipmap_filter: Linear` on the GPU), the level
+    /// of detail taken from the screen-space derivatives of the texture
+    /// coordinates per 2 × 2 quad as lavapipe computes it (see
+    /// [`derivatives`](crate::derivatives)). The levels are the texture's
+    /// [mip chain](crate::mipmap).
+    Trilinear,
 }
 
 /// What texture coordinates outside [0, 1] address.
@@ -62,6 +71,8 @@ pub struct Texture {
     id: TextureId,
     image: Image,
     linear: Vec<glam::Vec4>,
+    /// Levels 1.. of the mip chain.
+    mips: Vec<MipLevel>,
     filter: FilterMode,
     address: AddressMode,
 }
@@ -72,6 +83,7 @@ impl Clone for Texture {
             id: TextureId::next(),
             image: self.image.clone(),
             linear: self.linear.clone(),
+            mips: self.mips.clone(),
             filter: self.filter,
             address: self.address,
         }
@@ -81,19 +93,26 @@ impl Clone for Texture {
 impl Texture {
     /// A texture of `image` sampled with `filter` and `address`.
     ///
+    /// The texture has its full [mip chain](crate::mipmap), generated here
+    /// whatever the filter (so [`with_sampler`](Texture::with_sampler) can
+    /// switch to [`FilterMode::Trilinear`]); only trilinear filtering reads
+    /// the levels below the base, on either backend.
+    ///
     /// Errors if a side is above [`MAX_TEXTURE_SIDE`] (what GPUs allow;
     /// see the [limit table](crate::limits)), or if the memory for the
-    /// texture's linear copy (16 bytes a texel, for the CPU sampler) cannot
-    /// be allocated.
+    /// texture's linear copy (16 bytes a texel, for the CPU sampler) and
+    /// its mip chain (see [the mip chains](crate::mipmap)) cannot be allocated.
     pub fn new(image: Image, filter: FilterMode, address: AddressMode) -> Result<Self, ImageError> {
         let (w, h) = (image.width(), image.height());
         let n = check_side(w, h, MAX_TEXTURE_SIDE, "MAX_TEXTURE_SIDE")?;
         let mut linear = try_with_capacity(n, w, h)?;
         linear.extend(image.pixels().iter().map(|p| p.to_linear().to_glam()));
+        let mips = mipmap::generate(&image, &linear)?;
         Ok(Self {
             id: TextureId::next(),
             image,
             linear,
+            mips,
             filter,
             address,
         })
@@ -123,35 +142,99 @@ impl Texture {
     pub fn image(&self) -> &Image {
         &self.image
     }
+    /// How many mip levels the texture has (the base included).
+    pub fn level_count(&self) -> u32 {
+        1 + self.mips.len() as u32
+    }
+    /// The encoded texels of mip level `level` (0 is [`image`](Texture::image)),
+    /// or `None` past the last level.
+    pub fn level(&self, level: u32) -> Option<&Image> {
+        match level {
+            0 => Some(&self.image),
+            k => self.mips.get(k as usize - 1).map(|m| &m.image),
+        }
+    }
+    /// Whether sampling reads more than the base level, so that the level
+    /// of detail (from derivatives) matters.
+    pub fn uses_mipmaps(&self) -> bool {
+        self.filter == FilterMode::Trilinear && !self.mips.is_empty()
+    }
 
     /// Samples at `uv`, returning linear colour (as a GPU does for an
     /// `*Srgb` texture: decode, then filter). Never panics: a NaN
     /// coordinate samples texel 0 along its axis, an infinite or huge one
     /// the edge texel under [`AddressMode::ClampToEdge`].
+    ///
+    /// Under [`FilterMode::Trilinear`] the level of detail comes from the
+    /// derivatives of `uv` across the fragment's 2 × 2 quad, which the CPU
+    /// backend supplies while it runs a fragment stage (see
+    /// [`derivatives`](crate::derivatives)); called anywhere else, it
+    /// samples the base level (as if the derivatives were zero).
     pub fn sample(&self, uv: Point2<Uv>) -> Color<LinearRgba> {
-        let (w, h) = (self.image.width() as i64, self.image.height() as i64);
-        let x = uv.x() * w as f32;
-        let y = uv.y() * h as f32;
-        let c = match self.filter {
-            FilterMode::Nearest => self.texel(split(snap(x)).0, split(snap(y)).0),
-            FilterMode::Bilinear => {
-                let ((i, fx), (j, fy)) = (split(x - 0.5), split(y - 0.5));
-                let (i1, j1) = (i.saturating_add(1), j.saturating_add(1));
-                let top = self.texel(i, j).lerp(self.texel(i1, j), fx);
-                let bottom = self.texel(i, j1).lerp(self.texel(i1, j1), fx);
-                top.lerp(bottom, fy)
-            }
+        if self.filter == FilterMode::Trilinear {
+            let (dx, dy) = crate::derivatives::sample_derivatives(uv);
+            return self.sample_grad(uv, dx, dy);
+        }
+        Color::<LinearRgba>::from_glam(self.filter_level(0, uv))
+    }
+
+    /// Samples at `uv` with explicit screen-space derivatives of `uv`
+    /// (`dx` along +x, `dy` along +y, one pixel each), as WGSL's
+    /// `textureSampleGrad`. Only [`FilterMode::Trilinear`] uses them; the
+    /// level of detail is [`derivatives::lod`](crate::derivatives::lod).
+    pub fn sample_grad(&self, uv: Point2<Uv>, dx: glam::Vec2, dy: glam::Vec2) -> Color<LinearRgba> {
+        if self.filter != FilterMode::Trilinear {
+            return Color::<LinearRgba>::from_glam(self.filter_level(0, uv));
+        }
+        let size = glam::Vec2::new(self.image.width() as f32, self.image.height() as f32);
+        let lod = crate::derivatives::lod(dx, dy, size);
+        let (level0, level1, frac) =
+            crate::derivatives::linear_mip_levels(lod, self.level_count() - 1);
+        let c0 = self.filter_level(level0, uv);
+        let c = if frac > 0.0 {
+            let c1 = self.filter_level(level1, uv);
+            c0 + (c1 - c0) * frac
+        } else {
+            c0
         };
         Color::<LinearRgba>::from_glam(c)
     }
 
-    fn texel(&self, i: i64, j: i64) -> glam::Vec4 {
-        let (w, h) = (self.image.width() as i64, self.image.height() as i64);
-        let (i, j) = match self.address {
-            AddressMode::Repeat => (i.rem_euclid(w), j.rem_euclid(h)),
-            AddressMode::ClampToEdge => (i.clamp(0, w - 1), j.clamp(0, h - 1)),
+    /// The texels and size of mip level `level` (an existing one).
+    fn level_texels(&self, level: u32) -> (&[glam::Vec4], i64, i64) {
+        match level.checked_sub(1).and_then(|k| self.mips.get(k as usize)) {
+            Some(m) => (&m.linear, m.image.width() as i64, m.image.height() as i64),
+            None => (
+                &self.linear,
+                self.image.width() as i64,
+                self.image.height() as i64,
+            ),
+        }
+    }
+
+    /// Nearest or bilinear filtering of one level (bilinear for
+    /// trilinear filtering).
+    fn filter_level(&self, level: u32, uv: Point2<Uv>) -> glam::Vec4 {
+        let (texels, w, h) = self.level_texels(level);
+        let x = uv.x() * w as f32;
+        let y = uv.y() * h as f32;
+        let texel = |i: i64, j: i64| {
+            let (i, j) = match self.address {
+                AddressMode::Repeat => (i.rem_euclid(w), j.rem_euclid(h)),
+                AddressMode::ClampToEdge => (i.clamp(0, w - 1), j.clamp(0, h - 1)),
+            };
+            texels[(j * w + i) as usize]
         };
-        self.linear[(j * w + i) as usize]
+        match self.filter {
+            FilterMode::Nearest => texel(split(snap(x)).0, split(snap(y)).0),
+            FilterMode::Bilinear | FilterMode::Trilinear => {
+                let ((i, fx), (j, fy)) = (split(x - 0.5), split(y - 0.5));
+                let (i1, j1) = (i.saturating_add(1), j.saturating_add(1));
+                let top = texel(i, j).lerp(texel(i1, j), fx);
+                let bottom = texel(i, j1).lerp(texel(i1, j1), fx);
+                top.lerp(bottom, fy)
+            }
+        }
     }
 }
 

@@ -147,6 +147,25 @@ impl SoftBackend {
             let state = PipelineState::from_raster(material.raster_state());
             let program = material.program();
             let params = material.params_bytes();
+            let textures = &material.textures;
+            if program.needs_quads(textures) {
+                // Mipmapped textures: the fragment stage needs derivatives.
+                let s = self.raster.draw_batched_quads(
+                    target,
+                    &state,
+                    &vertices,
+                    instance.mesh.indices(),
+                    |batch, out| program.shade_vertices(&frame, uniforms, params, batch, out),
+                    |inputs, varyings, quads, out| {
+                        program.shade_fragments_quads(
+                            &frame, uniforms, params, textures, inputs, varyings, quads, out,
+                        );
+                        0
+                    },
+                )?;
+                stats.accumulate(&s);
+                continue;
+            }
             let s = self.raster.draw_batched(
                 target,
                 &state,

@@ -22,6 +22,7 @@ mod error;
 mod line;
 mod merge;
 pub mod pipeline;
+mod quad;
 mod raster;
 mod setup;
 pub mod state;

@@ -12,6 +12,7 @@ use typed_math::{Affine, ClipPoint, Color, LinearRgba, Mat4};
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
+use crate::quad::{BatchShader, Plain, WithQuads};
 use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, project, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
@@ -195,7 +196,7 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                 &mut self.chunks,
                 threads,
                 indices,
-                &batch_shader,
+                &Plain(batch_shader),
             )
         };
         Ok(match pool {
@@ -268,6 +269,70 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         I: Sync,
         VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
         FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask + Sync + Send,
+    {
+        self.draw_batched_with(
+            target,
+            state,
+            vertices,
+            indices,
+            vertex_shader,
+            Plain(fragment_shader),
+        )
+    }
+
+    /// [`draw_batched`](Rasterizer::draw_batched) for a fragment shader that
+    /// needs derivatives: `fragment_shader(inputs, varyings, quads, colors)`
+    /// also gets `quads[i]`, the top-left, top-right and bottom-left pixels
+    /// of fragment `i`'s 2 × 2 quad (`(x & !1, y & !1)` and its right and
+    /// lower neighbours), their varyings interpolated from the fragment's
+    /// triangle whether it covers them or not, as a GPU's helper pixels
+    /// (see `shaders::derivatives`). A fragment of a quad may itself be one
+    /// of them and gets the same bits. The neighbours cost three
+    /// interpolations per fragment, paid only by draws through this method.
+    pub fn draw_batched_quads<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
+        FS: Fn(
+                &[FragmentInput],
+                &[V],
+                &[shaders::QuadNeighbours<V>],
+                &mut [Color<LinearRgba>],
+            ) -> DiscardMask
+            + Sync
+            + Send,
+    {
+        self.draw_batched_with(
+            target,
+            state,
+            vertices,
+            indices,
+            vertex_shader,
+            WithQuads(fragment_shader),
+        )
+    }
+
+    fn draw_batched_with<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
+        FS: BatchShader<V> + Sync + Send,
     {
         check_indices(indices, vertices.len(), 3)?;
         let threads = self.threads();
@@ -409,7 +474,7 @@ fn draw_triangles<V, FS>(
 ) -> Stats
 where
     V: Affine + Send + Sync,
-    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask + Sync + Send,
+    FS: BatchShader<V> + Sync + Send,
 {
     let tiles = target.tile_count();
     let state = &ctx.state;

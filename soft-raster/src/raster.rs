@@ -10,10 +10,11 @@
 //! gives the same image. A dynamically dispatched shader (a `DynProgram`)
 //! therefore costs one virtual call per batch, not per fragment or row.
 
-use shaders::FragmentInput;
+use shaders::{FragmentInput, QuadNeighbours};
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
 
 use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
+use crate::quad::{BatchShader, neighbours};
 use crate::setup::{HALF, ONE, TriSetup};
 use crate::state::{Interpolation, PipelineState};
 use crate::target::{ColorTileMut, TILE, TileMut, in_tile};
@@ -54,6 +55,9 @@ pub(crate) struct Batch<V> {
     inputs: [FragmentInput; MAX_BATCH],
     varyings: [V; MAX_BATCH],
     colors: [Color<LinearRgba>; MAX_BATCH],
+    /// The quad neighbours of the fragments, for shaders that want them
+    /// (empty, never allocated, for the others).
+    quads: Vec<QuadNeighbours<V>>,
 }
 
 impl<V: Copy> Batch<V> {
@@ -70,6 +74,7 @@ impl<V: Copy> Batch<V> {
             }; MAX_BATCH],
             varyings: [fill; MAX_BATCH],
             colors: [Color::<LinearRgba>::TRANSPARENT; MAX_BATCH],
+            quads: Vec::new(),
         }
     }
 }
@@ -97,7 +102,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     batch: &mut Option<Batch<V>>,
 ) where
     V: Affine,
-    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask,
+    FS: BatchShader<V>,
 {
     let x0 = t.min_x.max(tile.x0);
     let x1 = t.max_x.min(tile.x1 - 1);
@@ -123,7 +128,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         if let Some(b) = batch.as_mut()
             && b.len + width as usize > MAX_BATCH
         {
-            flush(b, tile, state, fs, enc, counts);
+            flush(b, t, interp.as_ref(), tile, state, fs, enc, counts);
         }
         if width <= NARROW {
             // Few pixels: test each.
@@ -212,7 +217,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         }
     }
     if let Some(batch) = batch {
-        flush(batch, tile, state, fs, enc, counts);
+        flush(batch, t, interp.as_ref(), tile, state, fs, enc, counts);
     }
 }
 
@@ -237,7 +242,7 @@ fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> 
 const NARROW: i64 = 4;
 
 /// Vertex 0's varyings and the differences of vertices 1 and 2 to it.
-struct Interp<V: Affine> {
+pub(crate) struct Interp<V: Affine> {
     v0: V,
     d1: V::Diff,
     d2: V::Diff,
@@ -305,17 +310,7 @@ fn push_fragment<V: Affine>(
     [l0, l1, l2]: [f32; 3],
     depth: f32,
 ) {
-    let varyings = match state.interpolation {
-        Interpolation::Perspective => {
-            let q0 = l0 * t.inv_w[0];
-            let q1 = l1 * t.inv_w[1];
-            let q2 = l2 * t.inv_w[2];
-            let s = 1.0 / (q0 + q1 + q2);
-            interp.at(q1 * s, q2 * s)
-        }
-        Interpolation::Linear => interp.at(l1, l2),
-        Interpolation::Flat => interp.v0,
-    };
+    let varyings = interpolate(t, interp, state, [l0, l1, l2]);
     // The batch is flushed before a row that might not fit: never more
     // than MAX_BATCH.
     let n = batch.len;
@@ -329,27 +324,65 @@ fn push_fragment<V: Affine>(
     batch.len = n + 1;
 }
 
+/// The varyings at screen-space barycentrics `l` of `t`, as the state's
+/// interpolation asks (for covered pixels and quad neighbours alike).
+#[inline(always)]
+pub(crate) fn interpolate<V: Affine>(
+    t: &TriSetup,
+    interp: &Interp<V>,
+    state: &PipelineState,
+    [l0, l1, l2]: [f32; 3],
+) -> V {
+    match state.interpolation {
+        Interpolation::Perspective => {
+            let q0 = l0 * t.inv_w[0];
+            let q1 = l1 * t.inv_w[1];
+            let q2 = l2 * t.inv_w[2];
+            let s = 1.0 / (q0 + q1 + q2);
+            interp.at(q1 * s, q2 * s)
+        }
+        Interpolation::Linear => interp.at(l1, l2),
+        Interpolation::Flat => interp.v0,
+    }
+}
+
 /// Shades the batch with one call of `fs` and merges the fragments it kept
 /// into the tile in order (depth write, then blend), leaving it empty.
+/// The batch's fragments all belong to `t` (it is flushed at the end of
+/// each triangle), whose interpolation `interp` gives the quad neighbours
+/// of a shader that wants them.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn flush<V, FS>(
+fn flush<V: Affine, FS>(
     batch: &mut Batch<V>,
+    t: &TriSetup,
+    interp: Option<&Interp<V>>,
     tile: &mut TileMut<'_>,
     state: &PipelineState,
     fs: &FS,
     enc: Srgb8Encoder,
     counts: &mut TileCounts,
 ) where
-    FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) -> DiscardMask,
+    FS: BatchShader<V>,
 {
     let n = batch.len;
     if n == 0 {
         return;
     }
     batch.len = 0;
-    let discard = fs(
+    batch.quads.clear();
+    if fs.wants_quads()
+        && let Some(interp) = interp
+    {
+        for input in &batch.inputs[..n] {
+            let (x, y) = (input.position.x() as u32, input.position.y() as u32);
+            batch.quads.push(neighbours(t, interp, state, x, y));
+        }
+    }
+    let discard = fs.shade(
         &batch.inputs[..n],
         &batch.varyings[..n],
+        &batch.quads,
         &mut batch.colors[..n],
     ) & (DiscardMask::MAX >> (DiscardMask::BITS as usize - n));
     let discarded = u64::from(discard.count_ones());
