@@ -23,6 +23,7 @@ mod error;
 mod line;
 mod merge;
 pub mod pipeline;
+mod quad;
 mod raster;
 mod setup;
 mod shadow_pass;
