@@ -1,30 +1,39 @@
-//! The CPU peers, side by side: `SoftBackend` on 1 and 2 threads against
-//! euc 0.5 (one thread, the software renderer a Rust user would pick), on
-//! the UV spheres of the speed issue (2k–500k triangles filling 87% of the
-//! image height, Lambert with one directional light, depth test, back-face
-//! culling), rendered interleaved in one run; prints medians, the ratio
-//! table and the machine load.
+//! The speed issue's peers, side by side in one run: `SoftBackend` on 1 and
+//! 2 threads, euc 0.5 (one thread, the software renderer a Rust user would
+//! pick) and, with `--features gpu`, a minimal hand-written wgpu renderer of
+//! the same scene (`peers_gpu`) and `GpuBackend`, both on the first Vulkan
+//! adapter (lavapipe here). Every renderer of a cell is timed interleaved
+//! with the others, round after round; one table with every ratio of the
+//! issue's goals and the machine load is printed at the end.
 //!
 //! ```text
-//! cargo bench -p examples --bench peers               # 5 rounds
-//! PEERS_ROUNDS=11 cargo bench -p examples --bench peers
+//! cargo bench -p examples --features gpu --bench peers             # 5 rounds
+//! PEERS_ROUNDS=11 cargo bench -p examples --features gpu --bench peers
+//! cargo bench -p examples --bench peers                            # CPU peers only
 //! ```
 //!
-//! The euc pipeline is what a euc user writes for this scene: the same
+//! Cells: the issue's UV spheres (2k–500k triangles filling 87% of the
+//! image height, Lambert with one directional light, depth test, back-face
+//! culling) at 640×480 and 1920×1080, then the lit bunny (Blinn–Phong, two
+//! lights) and the showcase (seven instances, texture, blending) at both
+//! sizes. euc and the minimal renderer draw the spheres only: they are
+//! written for exactly that scene, as their users would write them; for the
+//! bunny and the showcase the lavapipe reference is `GpuBackend` itself.
+//!
+//! The euc pipeline is what a euc user writes for the sphere: the same
 //! model-to-clip matrix and world normals, Lambert per fragment from the
 //! interpolated normal, 8-bit output (linear, without sRGB encoding, which
-//! gives euc the cheaper fragment). Before timing, the euc image is checked
-//! to cover the same pixels as ours (within 1%), so the two draw the same
-//! work.
+//! gives euc the cheaper fragment).
 //!
-//! With `--features gpu`, a second table puts `GpuBackend` beside a minimal
-//! hand-written wgpu renderer of the same scene (`peers_gpu`), both on the
-//! first Vulkan adapter (lavapipe here), each frame rendered, read back and
-//! waited for:
+//! Checked before anything is timed, so every renderer draws the same work:
+//! euc covers the pixels `SoftBackend` covers (within 1%), and the minimal
+//! renderer's and `GpuBackend`'s images match `SoftBackend`'s per pixel
+//! (at most 0.1% of the pixels differ by more than 2/255 in a channel).
 //!
-//! ```text
-//! cargo bench -p examples --features gpu --bench peers
-//! ```
+//! Times: `SoftBackend` and `GpuBackend` "+ readback" are `Backend::render`,
+//! the image the caller receives; the minimal renderer "+ readback" maps a
+//! persistent buffer into a reused `Vec`. "render" columns submit the frame
+//! into a texture and wait for it, with no copy (`GpuBackend::render_to_view`).
 
 #[path = "../../soft-raster/benches/common/mod.rs"]
 #[allow(dead_code)]
@@ -161,6 +170,29 @@ fn covered(image: &shaders::Image, clear: [u8; 4]) -> usize {
         .count()
 }
 
+/// The share of pixels of `a` and `b` (RGBA8, same size) that differ by
+/// more than 2/255 in some channel, and the largest difference.
+fn differing(a: &[u8], b: &[u8]) -> (f64, u8) {
+    let mut count = 0usize;
+    let mut max = 0u8;
+    for (p, q) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+        let d = p
+            .iter()
+            .zip(q)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
+        max = max.max(d);
+        count += usize::from(d > 2);
+    }
+    (count as f64 / (a.len() / 4).max(1) as f64, max)
+}
+
+/// Pixels of an `Image` as RGBA8 bytes.
+fn rgba(image: &shaders::Image) -> Vec<u8> {
+    image.pixels().iter().flat_map(|p| p.to_array()).collect()
+}
+
 /// Median of `samples` timings of `f`, after one warm-up call.
 fn time(mut f: impl FnMut(), samples: usize) -> Duration {
     f();
@@ -181,8 +213,178 @@ fn load() -> String {
         .unwrap_or_else(|_| "unknown".into())
 }
 
-fn ms(d: Duration) -> f64 {
-    d.as_secs_f64() * 1e3
+/// One renderer of the table, in column order.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Peer {
+    /// The minimal wgpu renderer, render only.
+    Minimal,
+    /// The minimal wgpu renderer with readback.
+    MinimalReadback,
+    /// `GpuBackend::render_to_view`, render only.
+    Gpu,
+    /// `GpuBackend::render`, with readback into an `Image`.
+    GpuReadback,
+    /// euc 0.5, one thread.
+    Euc,
+    /// `SoftBackend`, 2 threads.
+    Soft2,
+    /// `SoftBackend`, 1 thread.
+    Soft1,
+}
+
+const PEERS: [Peer; 7] = [
+    Peer::Minimal,
+    Peer::MinimalReadback,
+    Peer::Gpu,
+    Peer::GpuReadback,
+    Peer::Euc,
+    Peer::Soft2,
+    Peer::Soft1,
+];
+
+/// One row of the table: a scene and whether the sphere-only peers draw it.
+struct Cell {
+    label: String,
+    scene: Scene,
+    sphere: bool,
+}
+
+fn cells(quick: bool) -> Vec<Cell> {
+    let d = common::distance_for(0.87);
+    let mut cells = Vec::new();
+    for (w, h) in [(640u32, 480u32), (1920, 1080)] {
+        for (label, sectors, stacks) in SPHERES {
+            if quick && label != "2k" {
+                continue;
+            }
+            cells.push(Cell {
+                label: format!("{w}×{h}, sphere {label}"),
+                scene: common::sphere(sectors, stacks, d, w, h),
+                sphere: true,
+            });
+        }
+        for name in ["lit_bunny", "showcase"] {
+            if quick && (w, name) != (640, "lit_bunny") {
+                continue;
+            }
+            let scene = examples::scenes::scene(name, w, h)
+                .expect("a known scene")
+                .expect("the scene builds");
+            cells.push(Cell {
+                label: format!("{w}×{h}, {name}"),
+                scene,
+                sphere: false,
+            });
+        }
+    }
+    cells
+}
+
+/// The renderers of one cell, set up and checked against `SoftBackend`.
+struct Renderers<'a> {
+    cell: &'a Cell,
+    soft1: &'a mut SoftBackend,
+    soft2: &'a mut SoftBackend,
+    euc: Option<Euc>,
+    #[cfg(feature = "gpu")]
+    gpu: Option<peers_gpu::GpuPeers<'a>>,
+    /// Per-pixel agreement of the GPU images with `SoftBackend`'s, for the
+    /// table: (share beyond 2/255, max difference) of lavapipe's reference.
+    agreement: Option<(f64, u8)>,
+}
+
+impl<'a> Renderers<'a> {
+    #[cfg_attr(not(feature = "gpu"), allow(unused_variables))]
+    fn new(
+        cell: &'a Cell,
+        soft1: &'a mut SoftBackend,
+        soft2: &'a mut SoftBackend,
+        #[cfg(feature = "gpu")] gpu: &'a mut gpu_backend::GpuBackend,
+    ) -> Self {
+        let scene = &cell.scene;
+        let ours = soft1.render(scene).expect("render");
+        assert_eq!(
+            ours,
+            soft2.render(scene).expect("render"),
+            "{}: 1 and 2 threads differ",
+            cell.label
+        );
+        let clear = scene.clear_color.to_srgb8().to_array();
+        let euc = cell.sphere.then(|| {
+            let mut euc = Euc::new(scene);
+            euc.render();
+            let (a, b) = (euc.covered() as f64, covered(&ours, clear) as f64);
+            assert!(
+                (a - b).abs() <= 0.01 * b,
+                "{}: euc covers {a} pixels, SoftBackend {b}: not the same work",
+                cell.label
+            );
+            euc
+        });
+        #[cfg(feature = "gpu")]
+        {
+            let mut peers = peers_gpu::GpuPeers::new(gpu, scene, cell.sphere);
+            let ours = rgba(&ours);
+            let mut agreement = None;
+            for (name, image) in peers.images(scene) {
+                let (share, max) = differing(&image, &ours);
+                assert!(
+                    share <= 0.001,
+                    "{}: {name} differs from SoftBackend in {:.3}% of the pixels (max {max}/255)",
+                    cell.label,
+                    100.0 * share
+                );
+                agreement.get_or_insert((share, max));
+            }
+            Self {
+                cell,
+                soft1,
+                soft2,
+                euc,
+                gpu: Some(peers),
+                agreement,
+            }
+        }
+        #[cfg(not(feature = "gpu"))]
+        Self {
+            cell,
+            soft1,
+            soft2,
+            euc,
+            agreement: None,
+        }
+    }
+
+    /// Times `peer` once (`samples` calls, median), if it draws this cell.
+    fn time(&mut self, peer: Peer, samples: usize) -> Option<Duration> {
+        let scene = &self.cell.scene;
+        match peer {
+            Peer::Euc => self.euc.as_mut().map(|e| time(|| e.render(), samples)),
+            Peer::Soft1 => Some(time(
+                || drop(self.soft1.render(scene).expect("render")),
+                samples,
+            )),
+            Peer::Soft2 => Some(time(
+                || drop(self.soft2.render(scene).expect("render")),
+                samples,
+            )),
+            #[cfg(feature = "gpu")]
+            _ => self.gpu.as_mut().and_then(|g| g.time(peer, scene, samples)),
+            #[cfg(not(feature = "gpu"))]
+            _ => None,
+        }
+    }
+}
+
+fn ms(d: Option<Duration>) -> String {
+    d.map_or("—".into(), |d| format!("{:.2}", d.as_secs_f64() * 1e3))
+}
+
+fn ratio(a: Option<Duration>, b: Option<Duration>) -> String {
+    match (a, b) {
+        (Some(a), Some(b)) => format!("{:.2}", a.as_secs_f64() / b.as_secs_f64()),
+        _ => "—".into(),
+    }
 }
 
 fn main() {
@@ -196,111 +398,69 @@ fn main() {
     let samples = if quick { 1 } else { 5 };
     let mut soft1 = SoftBackend::with_threads(1).expect("1 thread");
     let mut soft2 = SoftBackend::with_threads(2).expect("2 threads");
-    println!("peers: load before {}", load());
-    println!(
-        "| cell | euc 1 thread (ms) | SoftBackend 1 thread (ms) | SoftBackend 2 threads (ms) | soft1 / euc | soft2 / euc |"
-    );
-    println!("|---|---:|---:|---:|---:|---:|");
-    let d = common::distance_for(0.87);
-    for (w, h) in [(640u32, 480u32), (1920, 1080)] {
-        for (label, sectors, stacks) in SPHERES {
-            if quick && label != "2k" {
-                continue;
-            }
-            let scene = common::sphere(sectors, stacks, d, w, h);
-            let mut euc = Euc::new(&scene);
-            euc.render();
-            let ours = soft1.render(&scene).expect("render");
-            let clear = scene.clear_color.to_srgb8().to_array();
-            let (a, b) = (euc.covered() as f64, covered(&ours, clear) as f64);
-            assert!(
-                (a - b).abs() <= 0.01 * b,
-                "{w}x{h} {label}: euc covers {a} pixels, SoftBackend {b}: not the same work"
-            );
-            let mut t = [Vec::new(), Vec::new(), Vec::new()];
-            for round in 0..rounds {
-                // Alternate the order so no renderer always runs first.
-                let order: [usize; 3] = if round % 2 == 0 { [0, 1, 2] } else { [2, 1, 0] };
-                for which in order {
-                    let d = match which {
-                        0 => time(|| euc.render(), samples),
-                        1 => time(|| drop(soft1.render(&scene).expect("render")), samples),
-                        _ => time(|| drop(soft2.render(&scene).expect("render")), samples),
-                    };
-                    t[which].push(d);
-                }
-            }
-            let med = |v: &mut Vec<Duration>| {
-                v.sort();
-                v[v.len() / 2]
-            };
-            let (e, s1, s2) = (med(&mut t[0]), med(&mut t[1]), med(&mut t[2]));
-            println!(
-                "| {w}×{h}, {label} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
-                ms(e),
-                ms(s1),
-                ms(s2),
-                ms(s1) / ms(e),
-                ms(s2) / ms(e)
-            );
-        }
-    }
     #[cfg(feature = "gpu")]
-    gpu_table(rounds, samples, quick);
-    println!("peers: load after {}", load());
-}
-
-/// `GpuBackend` against the minimal wgpu renderer, render + readback.
-#[cfg(feature = "gpu")]
-fn gpu_table(rounds: usize, samples: usize, quick: bool) {
     let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (lavapipe)");
-    println!();
-    println!("| cell | minimal wgpu (ms) | GpuBackend (ms) | GpuBackend / minimal |");
-    println!("|---|---:|---:|---:|");
-    let d = common::distance_for(0.87);
-    for (w, h) in [(640u32, 480u32), (1920, 1080)] {
-        for (label, sectors, stacks) in SPHERES {
-            if quick && label != "2k" {
-                continue;
+    let before = load();
+    let mut rows = Vec::new();
+    for cell in cells(quick) {
+        let mut r = Renderers::new(
+            &cell,
+            &mut soft1,
+            &mut soft2,
+            #[cfg(feature = "gpu")]
+            &mut gpu,
+        );
+        let mut t: Vec<Vec<Duration>> = vec![Vec::new(); PEERS.len()];
+        for round in 0..rounds {
+            // Alternate the order so no renderer always runs first.
+            let mut order: Vec<usize> = (0..PEERS.len()).collect();
+            if round % 2 == 1 {
+                order.reverse();
             }
-            let scene = common::sphere(sectors, stacks, d, w, h);
-            let mut minimal = peers_gpu::MinimalWgpu::new(&scene);
-            let mut bytes = Vec::new();
-            minimal.render(true, &mut bytes);
-            let ours = gpu.render(&scene).expect("render");
-            let clear = scene.clear_color.to_srgb8().to_array();
-            let a = bytes
-                .chunks_exact(4)
-                .filter(|p| p != &[0, 0, 0, 255])
-                .count() as f64;
-            let b = covered(&ours, clear) as f64;
-            assert!(
-                (a - b).abs() <= 0.01 * b,
-                "{w}x{h} {label}: the minimal renderer covers {a} pixels, GpuBackend {b}"
-            );
-            let (mut tm, mut tg) = (Vec::new(), Vec::new());
-            for round in 0..rounds {
-                let mut one = |which: usize| match which {
-                    0 => tm.push(time(|| minimal.render(true, &mut bytes), samples)),
-                    _ => tg.push(time(|| drop(gpu.render(&scene).expect("render")), samples)),
-                };
-                if round % 2 == 0 {
-                    one(0);
-                    one(1);
-                } else {
-                    one(1);
-                    one(0);
+            for i in order {
+                if let Some(d) = r.time(PEERS[i], samples) {
+                    t[i].push(d);
                 }
             }
-            tm.sort();
-            tg.sort();
-            let (m, g) = (tm[tm.len() / 2], tg[tg.len() / 2]);
-            println!(
-                "| {w}×{h}, {label} | {:.2} | {:.2} | {:.2} |",
-                ms(m),
-                ms(g),
-                ms(g) / ms(m)
-            );
         }
+        let med: Vec<Option<Duration>> = t
+            .iter_mut()
+            .map(|v| {
+                v.sort();
+                v.get(v.len() / 2).copied()
+            })
+            .collect();
+        let at = |p: Peer| med[PEERS.iter().position(|&q| q == p).expect("a peer")];
+        // lavapipe's time: the minimal renderer where it draws the cell,
+        // else GpuBackend (the bunny and the showcase).
+        let lavapipe = at(Peer::Minimal).or(at(Peer::Gpu));
+        rows.push(format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            cell.label,
+            ms(at(Peer::Minimal)),
+            ms(at(Peer::MinimalReadback)),
+            ms(at(Peer::Gpu)),
+            ms(at(Peer::GpuReadback)),
+            ms(at(Peer::Euc)),
+            ms(at(Peer::Soft2)),
+            ms(at(Peer::Soft1)),
+            ratio(at(Peer::Soft2), lavapipe),
+            ratio(at(Peer::Soft1), at(Peer::Euc)),
+            ratio(at(Peer::Gpu), at(Peer::Minimal)),
+            ratio(at(Peer::GpuReadback), at(Peer::MinimalReadback)),
+            r.agreement.map_or("—".into(), |(s, m)| format!(
+                "{:.3}% (max {m})",
+                100.0 * s
+            )),
+        ));
+    }
+    println!("peers: {rounds} rounds × {samples} samples per renderer and cell, medians in ms");
+    println!("peers: load before {before}, after {}", load());
+    println!(
+        "| cell | lavapipe minimal wgpu, render | minimal + readback | GpuBackend, render | GpuBackend + readback | euc 1 thread | SoftBackend 2 threads | SoftBackend 1 thread | soft2 / lavapipe | soft1 / euc | GpuBackend / minimal, render | GpuBackend / minimal, readback | lavapipe pixels beyond 2/255 |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for row in rows {
+        println!("{row}");
     }
 }

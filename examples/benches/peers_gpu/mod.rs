@@ -268,3 +268,98 @@ impl MinimalWgpu {
         }
     }
 }
+
+/// The GPU columns of one cell: `GpuBackend` (into its own image, or into
+/// a texture with no copy) and, for the spheres, the minimal renderer.
+pub struct GpuPeers<'a> {
+    gpu: &'a mut gpu_backend::GpuBackend,
+    target: wgpu::TextureView,
+    minimal: Option<MinimalWgpu>,
+    bytes: Vec<u8>,
+}
+
+/// `GpuBackend`'s colour format, which `render_to_view` draws into here.
+const TARGET_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+impl<'a> GpuPeers<'a> {
+    /// Sets up the GPU renderers of `scene`; `sphere` adds the minimal one.
+    pub fn new(gpu: &'a mut gpu_backend::GpuBackend, scene: &Scene, sphere: bool) -> Self {
+        let (w, h) = (scene.camera.width, scene.camera.height);
+        let target = gpu
+            .context()
+            .device
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some("peers render-only target"),
+                size: wgpu::Extent3d {
+                    width: w,
+                    height: h,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: TARGET_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            })
+            .create_view(&Default::default());
+        Self {
+            gpu,
+            target,
+            minimal: sphere.then(|| MinimalWgpu::new(scene)),
+            bytes: Vec::new(),
+        }
+    }
+
+    /// The images to check against `SoftBackend`'s, lavapipe's reference
+    /// first: the minimal renderer's where it draws the cell, then
+    /// `GpuBackend`'s.
+    pub fn images(&mut self, scene: &Scene) -> Vec<(&'static str, Vec<u8>)> {
+        let mut images = Vec::new();
+        if let Some(minimal) = &mut self.minimal {
+            minimal.render(true, &mut self.bytes);
+            images.push(("the minimal wgpu renderer", self.bytes.clone()));
+        }
+        let image = shaders::Backend::render(self.gpu, scene).expect("GPU render");
+        images.push(("GpuBackend", super::rgba(&image)));
+        images
+    }
+
+    /// Times one of the GPU columns, if it draws this cell.
+    pub fn time(
+        &mut self,
+        peer: super::Peer,
+        scene: &Scene,
+        samples: usize,
+    ) -> Option<std::time::Duration> {
+        use super::{Peer, time};
+        let Self {
+            gpu,
+            target,
+            minimal,
+            bytes,
+        } = self;
+        match peer {
+            Peer::Minimal => minimal
+                .as_mut()
+                .map(|m| time(|| m.render(false, bytes), samples)),
+            Peer::MinimalReadback => minimal
+                .as_mut()
+                .map(|m| time(|| m.render(true, bytes), samples)),
+            Peer::Gpu => Some(time(
+                || {
+                    let submission = gpu
+                        .render_to_view(scene, target, TARGET_FORMAT)
+                        .expect("render");
+                    gpu.context().wait(submission).expect("frame");
+                },
+                samples,
+            )),
+            Peer::GpuReadback => Some(time(
+                || drop(shaders::Backend::render(*gpu, scene).expect("render")),
+                samples,
+            )),
+            Peer::Euc | Peer::Soft1 | Peer::Soft2 => None,
+        }
+    }
+}
