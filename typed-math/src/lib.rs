@@ -174,6 +174,14 @@ pub use triangle::{Culling, Triangle, TriangleHit};
 pub use glam;
 
 /// Everything a typical user needs, in one import.
+///
+/// One cost, set by rustc rather than this crate: a name that is
+/// glob-imported anywhere in a crate is printed with its full path in that
+/// crate's error messages (rustc trims paths only for names that are not
+/// glob-imported, rust-lang/rust#73996), so with `use typed_math::prelude::*`
+/// a frame error reads `typed_math::Mat4<typed_math::Model, typed_math::World>`
+/// where explicit imports (`use typed_math::{Mat4, Model, World}`) give
+/// `Mat4<Model, World>`. The messages themselves are the same.
 pub mod prelude {
     pub use crate::{Aabb, Culling, Curve, Hit, Plane, Ray, Sphere, Triangle};
     pub use crate::{
