@@ -10,6 +10,7 @@
 //! cargo bench -p examples --features gpu --bench peers             # 5 rounds
 //! PEERS_ROUNDS=11 cargo bench -p examples --features gpu --bench peers
 //! cargo bench -p examples --bench peers                            # CPU peers only
+//! PEERS_CELLS=2k cargo bench -p examples --features gpu --bench peers  # cells whose label has "2k"
 //! ```
 //!
 //! Cells: the issue's UV spheres (2k–500k triangles filling 87% of the
@@ -29,6 +30,12 @@
 //! euc covers the pixels `SoftBackend` covers (within 1%), and the minimal
 //! renderer's and `GpuBackend`'s images match `SoftBackend`'s per pixel
 //! (at most 0.1% of the pixels differ by more than 2/255 in a channel).
+//!
+//! "GpuBackend bare Lambert" draws the sphere through `GpuBackend` with the
+//! minimal renderer's shading written as a program
+//! (`peers_gpu::bare_lambert`): against the minimal renderer it is the
+//! backend's own overhead, against "GpuBackend" the price of the general
+//! shading model.
 //!
 //! Times: `SoftBackend` and `GpuBackend` "+ readback" are `Backend::render`,
 //! the image the caller receives; the minimal renderer "+ readback" maps a
@@ -222,6 +229,9 @@ enum Peer {
     MinimalReadback,
     /// `GpuBackend::render_to_view`, render only.
     Gpu,
+    /// `GpuBackend::render_to_view` of the sphere drawn with the minimal
+    /// renderer's shading as a program (`peers_gpu::bare_lambert`).
+    GpuBare,
     /// `GpuBackend::render`, with readback into an `Image`.
     GpuReadback,
     /// euc 0.5, one thread.
@@ -232,10 +242,11 @@ enum Peer {
     Soft1,
 }
 
-const PEERS: [Peer; 7] = [
+const PEERS: [Peer; 8] = [
     Peer::Minimal,
     Peer::MinimalReadback,
     Peer::Gpu,
+    Peer::GpuBare,
     Peer::GpuReadback,
     Peer::Euc,
     Peer::Soft2,
@@ -400,9 +411,11 @@ fn main() {
     let mut soft2 = SoftBackend::with_threads(2).expect("2 threads");
     #[cfg(feature = "gpu")]
     let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (lavapipe)");
+    // `PEERS_CELLS=2k` keeps only the cells whose label contains "2k".
+    let only = std::env::var("PEERS_CELLS").unwrap_or_default();
     let before = load();
     let mut rows = Vec::new();
-    for cell in cells(quick) {
+    for cell in cells(quick).into_iter().filter(|c| c.label.contains(&only)) {
         let mut r = Renderers::new(
             &cell,
             &mut soft1,
@@ -435,11 +448,12 @@ fn main() {
         // else GpuBackend (the bunny and the showcase).
         let lavapipe = at(Peer::Minimal).or(at(Peer::Gpu));
         rows.push(format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             cell.label,
             ms(at(Peer::Minimal)),
             ms(at(Peer::MinimalReadback)),
             ms(at(Peer::Gpu)),
+            ms(at(Peer::GpuBare)),
             ms(at(Peer::GpuReadback)),
             ms(at(Peer::Euc)),
             ms(at(Peer::Soft2)),
@@ -457,9 +471,9 @@ fn main() {
     println!("peers: {rounds} rounds × {samples} samples per renderer and cell, medians in ms");
     println!("peers: load before {before}, after {}", load());
     println!(
-        "| cell | lavapipe minimal wgpu, render | minimal + readback | GpuBackend, render | GpuBackend + readback | euc 1 thread | SoftBackend 2 threads | SoftBackend 1 thread | soft2 / lavapipe | soft1 / euc | GpuBackend / minimal, render | GpuBackend / minimal, readback | lavapipe pixels beyond 2/255 |"
+        "| cell | lavapipe minimal wgpu, render | minimal + readback | GpuBackend, render | GpuBackend bare Lambert, render | GpuBackend + readback | euc 1 thread | SoftBackend 2 threads | SoftBackend 1 thread | soft2 / lavapipe | soft1 / euc | GpuBackend / minimal, render | GpuBackend / minimal, readback | lavapipe pixels beyond 2/255 |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for row in rows {
         println!("{row}");
     }

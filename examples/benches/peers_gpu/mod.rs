@@ -275,6 +275,8 @@ pub struct GpuPeers<'a> {
     gpu: &'a mut gpu_backend::GpuBackend,
     target: wgpu::TextureView,
     minimal: Option<MinimalWgpu>,
+    /// The sphere drawn by `GpuBackend` with [`bare_lambert`].
+    bare: Option<Scene>,
     bytes: Vec<u8>,
 }
 
@@ -303,10 +305,21 @@ impl<'a> GpuPeers<'a> {
                 view_formats: &[],
             })
             .create_view(&Default::default());
+        let bare = sphere.then(|| {
+            let mut bare = scene.clone();
+            for inst in &mut bare.instances {
+                let color = inst.material.base_color;
+                inst.material =
+                    shaders::Material::custom::<bare_lambert::Shader>(shaders::NoParams);
+                inst.material.base_color = color;
+            }
+            bare
+        });
         Self {
             gpu,
             target,
             minimal: sphere.then(|| MinimalWgpu::new(scene)),
+            bare,
             bytes: Vec::new(),
         }
     }
@@ -322,6 +335,10 @@ impl<'a> GpuPeers<'a> {
         }
         let image = shaders::Backend::render(self.gpu, scene).expect("GPU render");
         images.push(("GpuBackend", super::rgba(&image)));
+        if let Some(bare) = &self.bare {
+            let image = shaders::Backend::render(self.gpu, bare).expect("GPU render");
+            images.push(("GpuBackend with the bare Lambert", super::rgba(&image)));
+        }
         images
     }
 
@@ -337,16 +354,11 @@ impl<'a> GpuPeers<'a> {
             gpu,
             target,
             minimal,
+            bare,
             bytes,
         } = self;
-        match peer {
-            Peer::Minimal => minimal
-                .as_mut()
-                .map(|m| time(|| m.render(false, bytes), samples)),
-            Peer::MinimalReadback => minimal
-                .as_mut()
-                .map(|m| time(|| m.render(true, bytes), samples)),
-            Peer::Gpu => Some(time(
+        let mut render_only = |scene: &Scene| {
+            time(
                 || {
                     let submission = gpu
                         .render_to_view(scene, target, TARGET_FORMAT)
@@ -354,12 +366,65 @@ impl<'a> GpuPeers<'a> {
                     gpu.context().wait(submission).expect("frame");
                 },
                 samples,
-            )),
+            )
+        };
+        match peer {
+            Peer::Minimal => minimal
+                .as_mut()
+                .map(|m| time(|| m.render(false, bytes), samples)),
+            Peer::MinimalReadback => minimal
+                .as_mut()
+                .map(|m| time(|| m.render(true, bytes), samples)),
+            Peer::Gpu => Some(render_only(scene)),
+            Peer::GpuBare => bare.as_ref().map(render_only),
             Peer::GpuReadback => Some(time(
                 || drop(shaders::Backend::render(*gpu, scene).expect("render")),
                 samples,
             )),
             Peer::Euc | Peer::Soft1 | Peer::Soft2 => None,
+        }
+    }
+}
+
+/// The minimal renderer's shading as a `GpuBackend` program: one
+/// directional light, no loop, no light kinds, no shadows. `GpuBackend`
+/// with this program against the minimal renderer is the backend's own
+/// overhead; the built-in Lambert against this program is the price of the
+/// general shading model.
+pub mod bare_lambert {
+    use shaders::shader_ops::prelude::*;
+    use shaders::{FrameUniforms, InstanceUniforms, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba, Normal3, World};
+
+    shaders::shader! {
+        shaders::varyings! {
+            /// The interpolated world normal.
+            pub struct BareVaryings {
+                /// World-space normal.
+                pub world_normal: Normal3<World>,
+            }
+        }
+
+        /// Clip position and world normal.
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, BareVaryings) {
+            let out = BareVaryings {
+                world_normal: instance.normal_matrix * v.normal,
+            };
+            (instance.model_to_clip.project(v.position), out)
+        }
+
+        /// albedo × (ambient + max(n·l, 0)) for the first light.
+        #[fragment]
+        pub fn fragment(
+            frame: &FrameUniforms,
+            instance: &InstanceUniforms,
+            v: BareVaryings,
+        ) -> Color<LinearRgba> {
+            let n = v.world_normal.to_vec();
+            let d = (n.dot(frame.lights[0].to_light) / n.dot(n).sqrt()).max(0.0);
+            let albedo = instance.base_color;
+            (albedo.without_alpha() * (frame.ambient + Color::<LinearRgb>::WHITE * d)).with_alpha(albedo.a())
         }
     }
 }
