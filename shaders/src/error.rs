@@ -243,6 +243,11 @@ pub enum SceneError {
     /// The camera's view or projection is degenerate (e.g. eye at target,
     /// near ≥ far, fov outside (0°, 180°)).
     InvalidCamera(String),
+    /// A sample count other than 1 or 4 (see [`Scene::samples`](crate::Scene::samples)).
+    InvalidSamples {
+        /// The scene's sample count.
+        samples: u32,
+    },
     /// More lights than the shaders support.
     TooManyLights {
         /// Lights in the scene.
@@ -312,6 +317,10 @@ impl fmt::Display for SceneError {
                 write!(f, "the scene's {what} is NaN, infinite or negative")
             }
             Self::InvalidCamera(msg) => write!(f, "invalid camera: {msg}"),
+            Self::InvalidSamples { samples } => write!(
+                f,
+                "the scene asks for {samples} samples per pixel: 1 or 4 are supported"
+            ),
             Self::TooManyLights { count, max } => {
                 write!(
                     f,

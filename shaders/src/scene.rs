@@ -484,6 +484,11 @@ pub struct Scene {
     pub ambient: Color<LinearRgb>,
     /// The colour the image is cleared to (linear, straight alpha).
     pub clear_color: Color<LinearRgba>,
+    /// Samples per pixel: 1, or 4 for 4× multisampling with the Vulkan
+    /// standard sample locations (coverage and depth per sample, one
+    /// fragment shaded per pixel and triangle, resolved in linear light).
+    /// Other counts are [`SceneError::InvalidSamples`].
+    pub samples: u32,
 }
 
 impl Scene {
@@ -496,6 +501,7 @@ impl Scene {
             lights: Vec::new(),
             ambient: Color::<LinearRgb>::new(0.05, 0.05, 0.05),
             clear_color: Color::<LinearRgba>::new(0.0, 0.0, 0.0, 1.0),
+            samples: 1,
         }
     }
     /// Adds an instance.
@@ -515,6 +521,11 @@ impl Scene {
     /// projection), colours, lights, transforms and materials.
     pub fn validate(&self) -> Result<(), SceneError> {
         self.camera.world_to_clip()?;
+        if !matches!(self.samples, 1 | 4) {
+            return Err(SceneError::InvalidSamples {
+                samples: self.samples,
+            });
+        }
         let ok = |c: &[f32]| c.iter().all(|v| v.is_finite() && *v >= 0.0);
         if !ok(&self.ambient.to_array()) {
             return Err(SceneError::InvalidColor { what: "ambient" });

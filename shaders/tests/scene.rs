@@ -1168,3 +1168,17 @@ fn programs_over_the_binding_limits_are_refused_by_the_scene() {
     );
     assert!(e.to_string().contains("256 bytes"), "{e}");
 }
+
+#[test]
+fn sample_counts_other_than_1_or_4_are_refused() {
+    let mut s = scene();
+    assert_eq!(s.samples, 1, "Scene::new renders one sample per pixel");
+    s.samples = 4;
+    assert!(s.validate().is_ok());
+    for bad in [0, 2, 3, 8, 16, u32::MAX] {
+        s.samples = bad;
+        let e = s.validate().unwrap_err();
+        assert_eq!(e, SceneError::InvalidSamples { samples: bad });
+        assert!(e.to_string().contains("1 or 4"), "{e}");
+    }
+}

@@ -126,8 +126,8 @@ impl SoftBackend {
         let instances = scene.instance_uniforms(frame.world_to_clip)?;
         let (w, h) = (scene.camera.width, scene.camera.height);
         let target = match self.target.take() {
-            Some(t) if t.width() == w && t.height() == h => t,
-            _ => Target::new(w, h, ColorFormat::Rgba8Srgb)?,
+            Some(t) if t.width() == w && t.height() == h && t.samples() == scene.samples => t,
+            _ => Target::with_samples(w, h, ColorFormat::Rgba8Srgb, scene.samples)?,
         };
         let target = self.target.insert(target);
         target.clear(scene.clear_color, 1.0);

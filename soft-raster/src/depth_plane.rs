@@ -90,6 +90,20 @@ impl DepthPlane {
         fma(self.dzdy, y - self.oy, fma(self.dzdx, x - self.ox, self.a0))
     }
 
+    /// [`at`](Self::at) at four points (multisampling: a pixel's samples).
+    #[inline(always)]
+    pub(crate) fn at_points(&self, x: glam::Vec4, y: glam::Vec4) -> glam::Vec4 {
+        fma4(
+            glam::Vec4::splat(self.dzdy),
+            y - glam::Vec4::splat(self.oy),
+            fma4(
+                glam::Vec4::splat(self.dzdx),
+                x - glam::Vec4::splat(self.ox),
+                glam::Vec4::splat(self.a0),
+            ),
+        )
+    }
+
     /// [`at`](Self::at) at four x positions on one row.
     #[inline(always)]
     pub(crate) fn at4(&self, x: glam::Vec4, y: f32) -> glam::Vec4 {

@@ -13,6 +13,11 @@ pub enum DrawError {
         /// Requested height.
         height: u32,
     },
+    /// A sample count other than 1 or 4.
+    InvalidSamples {
+        /// Requested samples per pixel.
+        samples: u32,
+    },
     /// The index buffer's length is not a multiple of the primitive size.
     IndexCount {
         /// Number of indices.
@@ -59,6 +64,10 @@ impl fmt::Display for DrawError {
                 f,
                 "render target size {width}×{height} is too large: sides may be at most {} pixels (MAX_IMAGE_SIDE)",
                 shaders::image::MAX_IMAGE_SIDE
+            ),
+            Self::InvalidSamples { samples } => write!(
+                f,
+                "a render target cannot have {samples} samples per pixel: 1 or 4 are supported"
             ),
             Self::IndexCount {
                 count,

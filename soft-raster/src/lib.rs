@@ -22,6 +22,7 @@ mod depth_plane;
 mod error;
 mod line;
 mod merge;
+pub mod msaa;
 pub mod pipeline;
 mod raster;
 mod setup;

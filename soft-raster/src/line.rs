@@ -151,8 +151,15 @@ fn shade<V, FS>(
     V: Affine,
     FS: Fn(&Fragment<V>) -> Option<Color<LinearRgba>>,
 {
-    let i = target.offset(x, y);
-    if !state.depth_compare.passes(depth, target.depth[i]) {
+    // A multisampled target: the line covers every sample of its pixels,
+    // each depth-tested; the fragment is shaded once.
+    let first = target.offset(x, y);
+    let samples = first..first + target.samples() as usize;
+    let passing = samples
+        .clone()
+        .filter(|&i| state.depth_compare.passes(depth, target.depth[i]))
+        .fold(0u32, |m, i| m | 1 << (i - first));
+    if passing == 0 {
         return;
     }
     let varyings = match state.interpolation {
@@ -174,12 +181,16 @@ fn shade<V, FS>(
         stats.fragments_discarded += 1;
         return;
     };
-    if state.depth_write {
-        target.depth[i] = depth;
-    }
-    match &mut target.color {
-        ColorTiles::Srgb8(px) => merge_srgb8(Srgb8Encoder::get(), state.blend, color, &mut px[i]),
-        ColorTiles::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+    for i in samples.filter(|&i| passing >> (i - first) & 1 != 0) {
+        if state.depth_write {
+            target.depth[i] = depth;
+        }
+        match &mut target.color {
+            ColorTiles::Srgb8(px) => {
+                merge_srgb8(Srgb8Encoder::get(), state.blend, color, &mut px[i])
+            }
+            ColorTiles::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+        }
     }
     stats.fragments_written += 1;
 }

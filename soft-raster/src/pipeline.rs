@@ -12,6 +12,7 @@ use typed_math::{Affine, ClipPoint, Color, LinearRgba};
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
+use crate::msaa::rasterize_in_tile_4x;
 use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
@@ -443,6 +444,7 @@ where
             let mut counts = TileCounts::default();
             let enc = Srgb8Encoder::get();
             let mut batch = None;
+            let mut sample_batch = None;
             for chunk in chunks {
                 for &tri in &chunk.bins[t] {
                     let setup = &chunk.tris[tri as usize];
@@ -454,7 +456,29 @@ where
                             &chunk.extra[r - shaded.len()].1
                         }
                     });
-                    rasterize_in_tile(setup, v, &mut tile, state, fs, enc, &mut counts, &mut batch);
+                    if ctx.samples == 1 {
+                        rasterize_in_tile(
+                            setup,
+                            v,
+                            &mut tile,
+                            state,
+                            fs,
+                            enc,
+                            &mut counts,
+                            &mut batch,
+                        );
+                    } else {
+                        rasterize_in_tile_4x(
+                            setup,
+                            v,
+                            &mut tile,
+                            state,
+                            fs,
+                            enc,
+                            &mut counts,
+                            &mut sample_batch,
+                        );
+                    }
                 }
             }
             counts
@@ -523,6 +547,7 @@ struct SetupContext {
     tiles_x: u32,
     guard: f32,
     state: PipelineState,
+    samples: u32,
 }
 
 impl SetupContext {
@@ -533,6 +558,7 @@ impl SetupContext {
             tiles_x: target.tiles_x(),
             guard: guard_band(target.width(), target.height()),
             state: *state,
+            samples: target.samples(),
         }
     }
 }
@@ -580,6 +606,7 @@ impl<V: Affine> Chunk<V> {
                         ctx.state.cull,
                         ctx.state.front_face,
                         false,
+                        ctx.samples,
                     ),
                     ctx,
                 );
@@ -619,6 +646,7 @@ impl<V: Affine> Chunk<V> {
                         ctx.size,
                         ctx.state.cull,
                         ctx.state.front_face,
+                        ctx.samples,
                     ),
                     ctx,
                 );

@@ -49,11 +49,11 @@ const _: () = assert!(TILE * TILE <= 1 << 16);
 /// of arrays: the batch shader reads `inputs[..len]` and `varyings[..len]`
 /// and writes `colors[..len]`; `index` is where each goes in the tile.
 pub(crate) struct Batch<V> {
-    len: usize,
-    index: [u16; MAX_BATCH],
-    inputs: [FragmentInput; MAX_BATCH],
-    varyings: [V; MAX_BATCH],
-    colors: [Color<LinearRgba>; MAX_BATCH],
+    pub(crate) len: usize,
+    pub(crate) index: [u16; MAX_BATCH],
+    pub(crate) inputs: [FragmentInput; MAX_BATCH],
+    pub(crate) varyings: [V; MAX_BATCH],
+    pub(crate) colors: [Color<LinearRgba>; MAX_BATCH],
 }
 
 impl<V: Copy> Batch<V> {
@@ -222,7 +222,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
 /// The depth test of four adjacent pixels, as a bit mask (bit k: pixel k
 /// passes), with exactly the comparisons of [`DepthCompare::passes`].
 #[inline(always)]
-fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
+pub(crate) fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
     use shaders::DepthCompare as C;
     match state.depth_compare {
         C::Never => 0,
@@ -240,7 +240,7 @@ fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> 
 const NARROW: i64 = 4;
 
 /// Vertex 0's varyings and the differences of vertices 1 and 2 to it.
-struct Interp<V: Affine> {
+pub(crate) struct Interp<V: Affine> {
     v0: V,
     d1: V::Diff,
     d2: V::Diff,
@@ -249,7 +249,7 @@ struct Interp<V: Affine> {
 impl<V: Affine> Interp<V> {
     /// The differences `barycentric` computes per call.
     #[inline(always)]
-    fn new(v: [&V; 3]) -> Self {
+    pub(crate) fn new(v: [&V; 3]) -> Self {
         Self {
             v0: *v[0],
             d1: v[1].diff(*v[0]),
@@ -298,7 +298,7 @@ fn test_pixel<V: Affine>(
 /// from its screen-space barycentrics `l`, and appends it to the batch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn push_fragment<V: Affine>(
+pub(crate) fn push_fragment<V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
     state: &PipelineState,

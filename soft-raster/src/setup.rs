@@ -117,17 +117,19 @@ pub(crate) fn setup(
     size: (u32, u32),
     cull: CullMode,
     front_face: FrontFace,
+    samples: u32,
 ) -> Result<TriSetup, Rejected> {
     let mut q = [None; 3];
     for i in 0..3 {
         q[i] = Some(viewport.project(p[i]).ok_or(Rejected::Degenerate)?);
     }
-    setup_projected(q, verts, size, cull, front_face, true)
+    setup_projected(q, verts, size, cull, front_face, true, samples)
 }
 
 /// Sets up a triangle from its projected vertices (`None`: the divide
 /// failed, a degenerate triangle); `clipped` when they come from clipping
-/// (see [`DepthPlane::exact`]).
+/// (see [`DepthPlane::exact`]); `samples` per pixel, 1 or 4 (see
+/// [`crate::msaa`]).
 #[inline]
 pub(crate) fn setup_projected(
     q: [Option<Projected>; 3],
@@ -136,6 +138,7 @@ pub(crate) fn setup_projected(
     cull: CullMode,
     front_face: FrontFace,
     clipped: bool,
+    samples: u32,
 ) -> Result<TriSetup, Rejected> {
     let mut fx = [0i64; 3];
     let mut fy = [0i64; 3];
@@ -179,20 +182,34 @@ pub(crate) fn setup_projected(
     let max_x = fx.iter().max().copied().unwrap_or(0);
     let min_y = fy.iter().min().copied().unwrap_or(0);
     let max_y = fy.iter().max().copied().unwrap_or(0);
-    // Pixels whose centre (i + 0.5) can lie inside [min, max].
-    let px0 = ((min_x - HALF + ONE - 1) >> SUBPIXEL_BITS).max(0);
-    let py0 = ((min_y - HALF + ONE - 1) >> SUBPIXEL_BITS).max(0);
-    let px1 = ((max_x - HALF) >> SUBPIXEL_BITS).min(width as i64 - 1);
-    let py1 = ((max_y - HALF) >> SUBPIXEL_BITS).min(height as i64 - 1);
+    // Pixels whose centre (i + 0.5), or one of whose samples, can lie
+    // inside [min, max].
+    let (lo, hi) = if samples == 1 {
+        (HALF, HALF)
+    } else {
+        crate::msaa::SAMPLE_SPAN
+    };
+    let px0 = ((min_x - hi + ONE - 1) >> SUBPIXEL_BITS).max(0);
+    let py0 = ((min_y - hi + ONE - 1) >> SUBPIXEL_BITS).max(0);
+    let px1 = ((max_x - lo) >> SUBPIXEL_BITS).min(width as i64 - 1);
+    let py1 = ((max_y - lo) >> SUBPIXEL_BITS).min(height as i64 - 1);
     if px0 > px1 || py0 > py1 {
         return Err(Rejected::Outside);
     }
-    // Pixel centres are the setup's grid: pixel i at x = i.
+    // The setup's grid: pixel centres (pixel i at x = i) for one sample,
+    // pixel corners for multisampling, as in llvmpipe.
+    let origin = if samples == 1 { 0.5 } else { 0.0 };
     let depth = if clipped {
         let z = screen.map(|s| s[2]);
-        DepthPlane::exact(fx_submitted, fy_submitted, z, 0.5, (px0 as u32, py0 as u32))
+        DepthPlane::exact(
+            fx_submitted,
+            fy_submitted,
+            z,
+            origin,
+            (px0 as u32, py0 as u32),
+        )
     } else {
-        DepthPlane::new(lavapipe_order(area).map(|i| screen[i]), 0.5)
+        DepthPlane::new(lavapipe_order(area).map(|i| screen[i]), origin)
     };
 
     Ok(TriSetup {

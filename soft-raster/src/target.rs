@@ -1,6 +1,8 @@
 //! Render targets: a colour buffer (sRGB RGBA8 or linear f32) and a depth
 //! buffer, stored tile by tile so that tiles can be rendered in parallel
-//! with plain safe slices.
+//! with plain safe slices. A multisampled target stores every sample's
+//! colour and depth (sample `s` of a pixel right after sample `s − 1`) and
+//! is resolved when read (see [`crate::msaa`]).
 
 use shaders::{Image, ImageError};
 use typed_math::{Color, LinearRgba, Srgba8};
@@ -29,16 +31,25 @@ pub(crate) enum ColorTiles {
     Linear(Vec<[f32; 4]>),
 }
 
-/// A colour + depth render target of `width × height` pixels.
+/// A colour + depth render target of `width × height` pixels, with 1 or 4
+/// samples per pixel.
 ///
 /// Depth is `Depth32Float`-like: cleared to 1.0 by default, tested with the
 /// pipeline's compare function.
+///
+/// Memory: per sample, 4 bytes of colour (16 for
+/// [`ColorFormat::Rgba32Float`]) and 4 of depth, for the target rounded up
+/// to whole [`TILE`]s; sides are at most
+/// [`MAX_IMAGE_SIDE`](shaders::image::MAX_IMAGE_SIDE), so at most
+/// 4 × 20 bytes per pixel of such a square. Allocation failure is
+/// [`DrawError::OutOfMemory`], not an abort.
 #[derive(Clone, Debug)]
 pub struct Target {
     width: u32,
     height: u32,
     tiles_x: u32,
     tiles_y: u32,
+    samples: u32,
     pub(crate) color: ColorTiles,
     pub(crate) depth: Vec<f32>,
 }
@@ -51,6 +62,7 @@ pub(crate) struct TileMut<'a> {
     pub x1: u32,
     pub y1: u32,
     pub color: ColorTileMut<'a>,
+    /// Samples per pixel; pixel `i`'s samples are `i · samples ..`.
     pub depth: &'a mut [f32],
 }
 
@@ -82,12 +94,40 @@ impl Target {
     /// black and depth to 1.0. Errors on a zero side or a side above
     /// [`shaders::image::MAX_IMAGE_SIDE`].
     pub fn new(width: u32, height: u32, format: ColorFormat) -> Result<Self, DrawError> {
+        Self::with_samples(width, height, format, 1)
+    }
+
+    /// A target with `samples` samples per pixel: 1, or 4 for 4×
+    /// multisampling at the Vulkan standard sample locations (see
+    /// [`crate::msaa`]); other counts are [`DrawError::InvalidSamples`].
+    /// Otherwise as [`new`](Target::new).
+    ///
+    /// ```
+    /// use soft_raster::{ColorFormat, DrawError, Target};
+    /// let t = Target::with_samples(64, 48, ColorFormat::Rgba8Srgb, 4).unwrap();
+    /// assert_eq!(t.samples(), 4);
+    /// assert_eq!(
+    ///     Target::with_samples(64, 48, ColorFormat::Rgba8Srgb, 2).unwrap_err(),
+    ///     DrawError::InvalidSamples { samples: 2 }
+    /// );
+    /// ```
+    pub fn with_samples(
+        width: u32,
+        height: u32,
+        format: ColorFormat,
+        samples: u32,
+    ) -> Result<Self, DrawError> {
         let max = shaders::image::MAX_IMAGE_SIDE;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(DrawError::InvalidTargetSize { width, height });
         }
+        if !matches!(samples, 1 | 4) {
+            return Err(DrawError::InvalidSamples { samples });
+        }
         let (tiles_x, tiles_y) = (width.div_ceil(TILE), height.div_ceil(TILE));
-        let n = (tiles_x * tiles_y) as usize * TILE_PIXELS;
+        let n = ((tiles_x * tiles_y) as usize)
+            .checked_mul(TILE_PIXELS * samples as usize)
+            .ok_or(DrawError::OutOfMemory { width, height })?;
         // Large targets are gigabytes: ask for the memory instead of aborting.
         fn filled<T: Clone>(
             n: usize,
@@ -110,6 +150,7 @@ impl Target {
             height,
             tiles_x,
             tiles_y,
+            samples,
             color,
             depth: filled(n, 1.0, width, height)?,
         })
@@ -122,6 +163,10 @@ impl Target {
     /// Height in pixels.
     pub fn height(&self) -> u32 {
         self.height
+    }
+    /// Samples per pixel (1 or 4).
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
     /// The colour format.
     pub fn format(&self) -> ColorFormat {
@@ -153,38 +198,65 @@ impl Target {
         self.depth.fill(depth);
     }
 
+    /// The storage index of pixel (x, y)'s first sample.
     pub(crate) fn offset(&self, x: u32, y: u32) -> usize {
         let tile = (y / TILE) * self.tiles_x + x / TILE;
-        tile as usize * TILE_PIXELS + in_tile(x, y)
+        (tile as usize * TILE_PIXELS + in_tile(x, y)) * self.samples as usize
     }
 
-    /// The colour at pixel (x, y) in linear light, or `None` outside.
+    /// The stored colour at storage index `i`, in linear light.
+    fn stored_color(&self, i: usize) -> [f32; 4] {
+        match &self.color {
+            ColorTiles::Srgb8(px) => {
+                let [r, g, b, a] = px[i];
+                [
+                    srgb8_decode(r),
+                    srgb8_decode(g),
+                    srgb8_decode(b),
+                    a as f32 / 255.0,
+                ]
+            }
+            ColorTiles::Linear(px) => px[i],
+        }
+    }
+
+    /// The colour at pixel (x, y) in linear light (for a multisampled
+    /// target the resolved colour: the average of its samples in linear
+    /// light), or `None` outside.
     pub fn color_at(&self, x: u32, y: u32) -> Option<Color<LinearRgba>> {
         if x >= self.width || y >= self.height {
             return None;
         }
         let i = self.offset(x, y);
-        Some(match &self.color {
-            ColorTiles::Srgb8(px) => {
-                let [r, g, b, a] = px[i];
-                Color::<LinearRgba>::new(
-                    srgb8_decode(r),
-                    srgb8_decode(g),
-                    srgb8_decode(b),
-                    a as f32 / 255.0,
-                )
-            }
-            ColorTiles::Linear(px) => Color::<LinearRgba>::from_array(px[i]),
+        let n = self.samples as usize;
+        let c = crate::msaa::resolve((0..n).map(|s| self.stored_color(i + s)), n);
+        Some(Color::<LinearRgba>::from_array(c))
+    }
+
+    /// The colour of sample `sample` of pixel (x, y) in linear light, or
+    /// `None` outside the target or past its sample count.
+    pub fn sample_color_at(&self, x: u32, y: u32, sample: u32) -> Option<Color<LinearRgba>> {
+        (x < self.width && y < self.height && sample < self.samples).then(|| {
+            Color::<LinearRgba>::from_array(self.stored_color(self.offset(x, y) + sample as usize))
         })
     }
 
-    /// The depth at pixel (x, y), or `None` outside.
+    /// The depth at pixel (x, y) (of its first sample in a multisampled
+    /// target), or `None` outside.
     pub fn depth_at(&self, x: u32, y: u32) -> Option<f32> {
         (x < self.width && y < self.height).then(|| self.depth[self.offset(x, y)])
     }
 
+    /// The depth of sample `sample` of pixel (x, y), or `None` outside the
+    /// target or past its sample count.
+    pub fn sample_depth_at(&self, x: u32, y: u32, sample: u32) -> Option<f32> {
+        (x < self.width && y < self.height && sample < self.samples)
+            .then(|| self.depth[self.offset(x, y) + sample as usize])
+    }
+
     /// The colour buffer as an RGBA8 sRGB image (linear targets are encoded,
-    /// rounding to nearest).
+    /// rounding to nearest; multisampled targets are resolved in linear
+    /// light first).
     /// Too little memory for the image is
     /// [`ImageError::OutOfMemory`](shaders::ImageError::OutOfMemory), not
     /// an abort.
@@ -195,8 +267,11 @@ impl Target {
             for x in 0..self.width {
                 let i = self.offset(x, y);
                 let [r, g, b, a] = match &self.color {
-                    ColorTiles::Srgb8(px) => px[i],
-                    ColorTiles::Linear(px) => encode_pixel(Color::<LinearRgba>::from_array(px[i])),
+                    ColorTiles::Srgb8(px) if self.samples == 1 => px[i],
+                    ColorTiles::Linear(px) if self.samples == 1 => {
+                        encode_pixel(Color::<LinearRgba>::from_array(px[i]))
+                    }
+                    _ => encode_pixel(self.color_at(x, y).expect("inside")),
                 };
                 pixels[y as usize * self.width as usize + x as usize] =
                     Color::<Srgba8>::new(r, g, b, a);
@@ -208,6 +283,7 @@ impl Target {
     /// Splits the target into independent mutable tiles, in tile order.
     pub(crate) fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
         let (w, h, tx) = (self.width, self.height, self.tiles_x);
+        let per_tile = TILE_PIXELS * self.samples as usize;
         let rect = move |t: usize| {
             let (x0, y0) = ((t as u32 % tx) * TILE, (t as u32 / tx) * TILE);
             (x0, y0, (x0 + TILE).min(w), (y0 + TILE).min(h))
@@ -215,10 +291,11 @@ impl Target {
         fn split<'a>(
             colors: impl Iterator<Item = ColorTileMut<'a>>,
             depth: &'a mut [f32],
+            per_tile: usize,
             rect: impl Fn(usize) -> (u32, u32, u32, u32),
         ) -> Vec<TileMut<'a>> {
             colors
-                .zip(depth.chunks_mut(TILE_PIXELS))
+                .zip(depth.chunks_mut(per_tile))
                 .enumerate()
                 .map(|(t, (color, depth))| {
                     let (x0, y0, x1, y1) = rect(t);
@@ -235,13 +312,15 @@ impl Target {
         }
         match &mut self.color {
             ColorTiles::Srgb8(px) => split(
-                px.chunks_mut(TILE_PIXELS).map(ColorTileMut::Srgb8),
+                px.chunks_mut(per_tile).map(ColorTileMut::Srgb8),
                 &mut self.depth,
+                per_tile,
                 rect,
             ),
             ColorTiles::Linear(px) => split(
-                px.chunks_mut(TILE_PIXELS).map(ColorTileMut::Linear),
+                px.chunks_mut(per_tile).map(ColorTileMut::Linear),
                 &mut self.depth,
+                per_tile,
                 rect,
             ),
         }
