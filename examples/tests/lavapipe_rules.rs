@@ -212,6 +212,8 @@ enum Grid {
     Subpixel,
     /// An odd multiple of 1/512: a rounding tie.
     Tie,
+    /// A multiple of 1/8: edges through 4× sample locations.
+    Eighth,
 }
 
 fn place(v: f32, grid: Grid) -> f32 {
@@ -220,6 +222,7 @@ fn place(v: f32, grid: Grid) -> f32 {
         Grid::Centre => v.floor() + 0.5,
         Grid::Subpixel => (v * 256.0).round() / 256.0,
         Grid::Tie => ((v * 256.0).floor() + 0.5) / 256.0,
+        Grid::Eighth => (v * 8.0).round() / 8.0,
     }
 }
 
@@ -430,6 +433,25 @@ fn coverage_matches_lavapipe_exactly() {
 /// and crossing each other: the same one wins in every pixel.
 #[test]
 fn near_coplanar_depth_is_ordered_as_lavapipe_orders_it() {
+    near_coplanar(1);
+}
+
+/// The same at 4× multisampling, where depth is per sample: black under
+/// white, so a pixel's resolved value counts the samples white wins.
+#[test]
+fn near_coplanar_samples_are_ordered_as_lavapipe_orders_them() {
+    near_coplanar(4);
+}
+
+/// Resolved codes of 0..=4 covered samples of white on black (9: other).
+fn sample_count(c: Color<typed_math::Srgba8>) -> usize {
+    [0.0f32, 0.25, 0.5, 0.75, 1.0]
+        .iter()
+        .position(|&v| typed_math::srgb8_encode(v).abs_diff(c.r()) <= 1)
+        .unwrap_or(9)
+}
+
+fn near_coplanar(samples: u32) {
     if gpu().is_none() {
         return;
     }
@@ -490,21 +512,38 @@ fn near_coplanar_depth_is_ordered_as_lavapipe_orders_it() {
             }
             surfaces.push(tris);
         }
-        let red = vec![id_color(1); surfaces[0].len()];
-        let green = vec![id_color(2); surfaces[1].len()];
-        let scene = scene_of(
+        let (first, second) = if samples == 1 {
+            (id_color(1), id_color(2))
+        } else {
+            (
+                linear_rgba(0.0, 0.0, 0.0, 1.0),
+                linear_rgba(1.0, 1.0, 1.0, 1.0),
+            )
+        };
+        let first = vec![first; surfaces[0].len()];
+        let second = vec![second; surfaces[1].len()];
+        let mut scene = scene_of(
             width,
             height,
-            &[(&surfaces[0], &red), (&surfaces[1], &green)],
+            &[(&surfaces[0], &first), (&surfaces[1], &second)],
         );
+        scene.samples = samples;
         let Some((cpu, gpu)) = render_both(&scene) else {
             return;
         };
         let mut here = 0;
         let mut wins = [0usize; 3];
         for (a, b) in cpu.pixels().iter().zip(gpu.pixels()) {
-            let (ia, ib) = (pixel_id(*a), pixel_id(*b));
-            wins[ia.min(2) as usize] += 1;
+            let (ia, ib) = if samples == 1 {
+                (pixel_id(*a) as usize, pixel_id(*b) as usize)
+            } else {
+                // 1: black wins every sample, 2: white wins one or more;
+                // another count on the GPU is a mismatch.
+                let (na, nb) = (sample_count(*a), sample_count(*b));
+                let ia = 1 + usize::from(na > 0);
+                (ia, if na == nb { ia } else { 0 })
+            };
+            wins[ia.min(2)] += 1;
             here += usize::from(ia != ib);
         }
         println!(
@@ -521,4 +560,63 @@ fn near_coplanar_depth_is_ordered_as_lavapipe_orders_it() {
         mismatched, 0,
         "near-coplanar pixels ordered differently from lavapipe"
     );
+}
+
+/// 4× multisampling: one small triangle per 8 × 8 cell, white on black,
+/// so a pixel's resolved value counts its covered samples.
+#[test]
+fn multisample_coverage_matches_lavapipe() {
+    if gpu().is_none() {
+        return;
+    }
+    let mut rng = Lcg(0x5a3b_1e50);
+    let (mut samples_total, mut mismatched) = (0usize, 0usize);
+    for &(w, h) in &[(128u32, 64u32), (97, 61), (160, 120)] {
+        let mut tris = Vec::new();
+        for cy in 0..h / 8 {
+            for cx in 0..w / 8 {
+                let grid = [
+                    Grid::Free,
+                    Grid::Centre,
+                    Grid::Subpixel,
+                    Grid::Tie,
+                    Grid::Eighth,
+                ][rng.below(5)];
+                let (x0, y0) = (cx as f32 * 8.0 + 1.0, cy as f32 * 8.0 + 1.0);
+                let p = [0, 1, 2].map(|_| {
+                    [
+                        place(x0 + rng.range(0.0, 6.0), grid),
+                        place(y0 + rng.range(0.0, 6.0), grid),
+                    ]
+                });
+                tris.push(front_facing(ScreenTri {
+                    p,
+                    z: [0.5; 3],
+                    w: [1.0; 3],
+                }));
+            }
+        }
+        let white = vec![linear_rgba(1.0, 1.0, 1.0, 1.0); tris.len()];
+        let mut scene = scene_of(w, h, &[(&tris, &white)]);
+        scene.samples = 4;
+        let Some((cpu, gpu)) = render_both(&scene) else {
+            return;
+        };
+        let count = sample_count;
+        for (i, (a, b)) in cpu.pixels().iter().zip(gpu.pixels()).enumerate() {
+            let (na, nb) = (count(*a), count(*b));
+            samples_total += na;
+            if na != nb {
+                mismatched += 1;
+                let (x, y) = (i as u32 % w, i as u32 / w);
+                let t = &tris[((y / 8) * (w / 8) + x / 8) as usize];
+                eprintln!(
+                    "{w}×{h} ({x}, {y}): {na} samples on the CPU, {nb} on the GPU; triangle {:?}",
+                    t.p
+                );
+            }
+        }
+    }
+    println!("{samples_total} covered samples, {mismatched} pixels with another sample count");
+    assert_eq!(mismatched, 0);
 }

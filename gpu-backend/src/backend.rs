@@ -5,6 +5,7 @@ use shaders::{Backend, Image, InstanceUniforms, Scene};
 
 use crate::context::GpuContext;
 use crate::error::GpuError;
+use crate::multisample::Multisample;
 use crate::offscreen::Offscreen;
 use crate::pipelines::{COLOR_FORMAT, Pipelines};
 use crate::resources::Resources;
@@ -38,6 +39,8 @@ pub struct GpuBackend {
     pipelines: Pipelines,
     resources: Resources,
     offscreen: Option<Offscreen>,
+    /// Made when a scene first asks for 4 samples per pixel.
+    multisample: Option<Multisample>,
     frame_buffer: wgpu::Buffer,
     frame_group: wgpu::BindGroup,
     uniforms: Option<UniformBuffers>,
@@ -109,6 +112,7 @@ impl GpuBackend {
             pipelines,
             resources: Resources::default(),
             offscreen: None,
+            multisample: None,
             frame_buffer,
             frame_group,
             uniforms: None,
@@ -144,6 +148,7 @@ impl GpuBackend {
     /// the next frame recreates what it needs.
     fn forget_gpu_state(&mut self) {
         self.offscreen = None;
+        self.multisample = None;
         self.uniforms = None;
         self.resources = Resources::default();
         self.pipelines.forget();
@@ -175,6 +180,7 @@ impl GpuBackend {
             pipelines,
             resources,
             offscreen,
+            multisample,
             frame_buffer,
             frame_group,
             uniforms,
@@ -192,6 +198,18 @@ impl GpuBackend {
             }
             let offscreen = offscreen.as_ref().expect("created above");
             let view = view.unwrap_or(&offscreen.color_view);
+            let samples = scene.samples;
+            if samples > 1 {
+                multisample
+                    .get_or_insert_with(|| Multisample::new(&ctx.device))
+                    .prepare(&ctx.device, w, h, format);
+            }
+            // The scene pass draws into the multisampled targets, resolved
+            // into `view` after it, or straight into `view`.
+            let (pass_view, pass_depth) = match multisample.as_ref().and_then(|m| m.views()) {
+                Some(views) if samples > 1 => views,
+                _ => (view, &offscreen.depth_view),
+            };
 
             // Upload what is new, create the pipelines the scene needs, and
             // drop what it no longer uses. Meshes without triangles draw
@@ -205,8 +223,13 @@ impl GpuBackend {
                 }
                 let m = &inst.material;
                 let program = m.program();
-                let key =
-                    pipelines.prepare(&ctx.device, program.as_ref(), m.raster_state(), format)?;
+                let key = pipelines.prepare(
+                    &ctx.device,
+                    program.as_ref(),
+                    m.raster_state(),
+                    format,
+                    samples,
+                )?;
                 resources.mesh(&ctx.device, &inst.mesh);
                 let textures = (program.texture_count() > 0).then(|| {
                     let layout = pipelines.texture_layout(program.texture_count());
@@ -285,7 +308,7 @@ impl GpuBackend {
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("scene"),
                     color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view,
+                        view: pass_view,
                         depth_slice: None,
                         resolve_target: None,
                         ops: wgpu::Operations {
@@ -299,7 +322,7 @@ impl GpuBackend {
                         },
                     })],
                     depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &offscreen.depth_view,
+                        view: pass_depth,
                         depth_ops: Some(wgpu::Operations {
                             load: wgpu::LoadOp::Clear(1.0),
                             store: wgpu::StoreOp::Discard,
@@ -327,6 +350,9 @@ impl GpuBackend {
                     pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                     pass.draw_indexed(0..mesh.index_count, 0, 0..1);
                 }
+            }
+            if let Some(m) = multisample.as_ref().filter(|_| samples > 1) {
+                m.record_resolve(&mut encoder, view);
             }
             if readback {
                 offscreen.record_copy(&mut encoder);

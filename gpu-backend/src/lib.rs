@@ -24,6 +24,9 @@
 //! [`quiet_mesa_device_select`] (called by [`vulkan_instance`], and best
 //! called first thing in `main`) avoids it.
 //!
+//! Scenes with 4 samples per pixel render into 4-sample targets resolved
+//! in linear light by a pass of our own (see the `multisample` module).
+//!
 //! Errors never panic: no adapter, validation, out-of-memory, device loss
 //! and timeouts are all [`GpuError`]s.
 #![warn(missing_docs)]
@@ -31,6 +34,7 @@
 mod backend;
 pub mod context;
 mod error;
+mod multisample;
 mod offscreen;
 mod pipelines;
 #[cfg(feature = "surface")]

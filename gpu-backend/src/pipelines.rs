@@ -32,9 +32,9 @@ pub(crate) struct Pipelines {
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
 
-/// What a pipeline is created for: the program, its fixed-function state
-/// and the colour target format.
-pub(crate) type PipelineKey = (TypeId, RasterState, wgpu::TextureFormat);
+/// What a pipeline is created for: the program, its fixed-function state,
+/// the colour target format and the samples per pixel.
+pub(crate) type PipelineKey = (TypeId, RasterState, wgpu::TextureFormat, u32);
 
 fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
@@ -229,7 +229,7 @@ impl Pipelines {
     }
 
     /// Creates, once, the shader module of `program` and its pipeline with
-    /// fixed-function `state` into `format`. A program over the binding
+    /// fixed-function `state` into `format` with `samples` per pixel. A program over the binding
     /// limits, WGSL that does not compile or a module that does not fit the
     /// binding model is a [`GpuError::Shader`] naming the program.
     pub fn prepare(
@@ -238,8 +238,9 @@ impl Pipelines {
         program: &dyn DynProgram,
         state: RasterState,
         format: wgpu::TextureFormat,
+        samples: u32,
     ) -> Result<PipelineKey, GpuError> {
-        let key = (program.program_id(), state, format);
+        let key = (program.program_id(), state, format, samples);
         if self.pipelines.contains_key(&key) {
             return Ok(key);
         }
@@ -265,7 +266,14 @@ impl Pipelines {
         };
         let layout = &self.pipeline_layouts[program.texture_count()];
         let (pipeline, error) = caught(device, || {
-            create_pipeline(device, program.name(), module, layout, state, format)
+            create_pipeline(
+                device,
+                program.name(),
+                module,
+                layout,
+                state,
+                (format, samples),
+            )
         });
         if let Some(e) = error {
             return Err(shader_error(
@@ -315,7 +323,7 @@ fn create_pipeline(
     module: &wgpu::ShaderModule,
     layout: &wgpu::PipelineLayout,
     state: RasterState,
-    format: wgpu::TextureFormat,
+    (format, samples): (wgpu::TextureFormat, u32),
 ) -> wgpu::RenderPipeline {
     let attributes: Vec<wgpu::VertexAttribute> = Vertex::attributes()
         .into_iter()
@@ -358,7 +366,10 @@ fn create_pipeline(
             stencil: Default::default(),
             bias: Default::default(),
         }),
-        multisample: Default::default(),
+        multisample: wgpu::MultisampleState {
+            count: samples,
+            ..Default::default()
+        },
         fragment: Some(wgpu::FragmentState {
             module,
             entry_point: Some("fs_main"),

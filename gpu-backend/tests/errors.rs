@@ -116,6 +116,20 @@ fn invalid_scenes_are_errors() {
     let image = gpu.render(&Scene::new(camera)).unwrap();
     let clear = Scene::new(camera).clear_color.to_srgb8();
     assert!(image.pixels().iter().all(|&p| p == clear));
+    // Samples per pixel: 1 or 4; 4 resolves the clear colour exactly.
+    let mut scene = Scene::new(camera);
+    scene.samples = 4;
+    let image = gpu.render(&scene).unwrap();
+    assert!(image.pixels().iter().all(|&p| p == clear));
+    scene.samples = 2;
+    let err = gpu.render(&scene).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            GpuError::Scene(shaders::SceneError::InvalidSamples { samples: 2 })
+        ),
+        "{err:?}"
+    );
 }
 
 #[test]
