@@ -177,6 +177,7 @@ fn covered(image: &shaders::Image, clear: [u8; 4]) -> usize {
         .count()
 }
 
+#[cfg(feature = "gpu")]
 /// The share of pixels of `a` and `b` (RGBA8, same size) that differ by
 /// more than 2/255 in some channel, and the largest difference.
 fn differing(a: &[u8], b: &[u8]) -> (f64, u8) {
@@ -195,6 +196,7 @@ fn differing(a: &[u8], b: &[u8]) -> (f64, u8) {
     (count as f64 / (a.len() / 4).max(1) as f64, max)
 }
 
+#[cfg(feature = "gpu")]
 /// Pixels of an `Image` as RGBA8 bytes.
 fn rgba(image: &shaders::Image) -> Vec<u8> {
     image.pixels().iter().flat_map(|p| p.to_array()).collect()

@@ -572,6 +572,11 @@ pub struct Scene {
     pub exposure: f32,
     /// Which lights cast shadows ([`crate::shadow`]); none by default.
     pub shadows: Shadows,
+    /// Samples per pixel: 1, or 4 for 4× multisampling with the Vulkan
+    /// standard sample locations (coverage and depth per sample, one
+    /// fragment shaded per pixel and triangle, resolved in linear light).
+    /// Other counts are [`SceneError::InvalidSamples`].
+    pub samples: u32,
 }
 
 impl Scene {
@@ -587,6 +592,7 @@ impl Scene {
             tone_mapping: ToneMapping::None,
             exposure: 0.0,
             shadows: Shadows::default(),
+            samples: 1,
         }
     }
     /// Adds an instance.
@@ -613,6 +619,11 @@ impl Scene {
     /// projection), colours, lights, transforms and materials.
     pub fn validate(&self) -> Result<(), SceneError> {
         self.camera.world_to_clip()?;
+        if !matches!(self.samples, 1 | 4) {
+            return Err(SceneError::InvalidSamples {
+                samples: self.samples,
+            });
+        }
         let ok = |c: &[f32]| c.iter().all(|v| v.is_finite() && *v >= 0.0);
         if !ok(&self.ambient.to_array()) {
             return Err(SceneError::InvalidColor { what: "ambient" });

@@ -50,14 +50,14 @@ const _: () = assert!(TILE * TILE <= 1 << 16);
 /// of arrays: the batch shader reads `inputs[..len]` and `varyings[..len]`
 /// and writes `colors[..len]`; `index` is where each goes in the tile.
 pub(crate) struct Batch<V> {
-    len: usize,
-    index: [u16; MAX_BATCH],
-    inputs: [FragmentInput; MAX_BATCH],
-    varyings: [V; MAX_BATCH],
-    colors: [Color<LinearRgba>; MAX_BATCH],
+    pub(crate) len: usize,
+    pub(crate) index: [u16; MAX_BATCH],
+    pub(crate) inputs: [FragmentInput; MAX_BATCH],
+    pub(crate) varyings: [V; MAX_BATCH],
+    pub(crate) colors: [Color<LinearRgba>; MAX_BATCH],
     /// The quad neighbours of the fragments, for shaders that want them
     /// (empty, never allocated, for the others).
-    quads: Vec<QuadNeighbours<V>>,
+    pub(crate) quads: Vec<QuadNeighbours<V>>,
 }
 
 impl<V: Copy> Batch<V> {
@@ -227,7 +227,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
 /// The depth test of four adjacent pixels, as a bit mask (bit k: pixel k
 /// passes), with exactly the comparisons of [`DepthCompare::passes`].
 #[inline(always)]
-fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
+pub(crate) fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
     use shaders::DepthCompare as C;
     match state.depth_compare {
         C::Never => 0,
@@ -254,7 +254,7 @@ pub(crate) struct Interp<V: Affine> {
 impl<V: Affine> Interp<V> {
     /// The differences `barycentric` computes per call.
     #[inline(always)]
-    fn new(v: [&V; 3]) -> Self {
+    pub(crate) fn new(v: [&V; 3]) -> Self {
         Self {
             v0: *v[0],
             d1: v[1].diff(*v[0]),
@@ -303,7 +303,7 @@ fn test_pixel<V: Affine>(
 /// from its screen-space barycentrics `l`, and appends it to the batch.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn push_fragment<V: Affine>(
+pub(crate) fn push_fragment<V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
     state: &PipelineState,
