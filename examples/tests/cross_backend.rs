@@ -491,3 +491,83 @@ fn tone_mapping_keeps_a_hot_bunny_from_blowing_out() {
         check_scene(&format!("tone_mapping_{tone:?}_{exposure}ev"), &scene, 0.15);
     }
 }
+
+/// A user material that looks shadows up itself: the frame's first light
+/// through `shadow_visibility`, in a stepped (toon) ramp.
+mod shadowed_toon {
+    use shaders::shading::SurfaceVaryings;
+    use shaders::{FrameUniforms, InstanceUniforms, ShadowMaps, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba};
+
+    shaders::shader! {
+        #![uses(shaders::shading::surface, shaders::shading::lighting, shaders::shadow)]
+        use shaders::shading::surface::surface_vertex;
+        use shaders::shading::lighting::{sample_light, unit_normal};
+        use shaders::shadow::shadow_visibility;
+
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+            surface_vertex(instance, v)
+        }
+
+        #[fragment]
+        pub fn fragment(
+            frame: &FrameUniforms,
+            instance: &InstanceUniforms,
+            shadow_maps: &ShadowMaps,
+            v: SurfaceVaryings,
+        ) -> Color<LinearRgba> {
+            let n = unit_normal(v.world_normal);
+            let light = sample_light(frame, 0, v.world_position);
+            let lit = shadow_visibility(frame, shadow_maps, 0, v.world_position, n, light.to_light);
+            let mut level = 0.3;
+            if n.dot(light.to_light) * lit > 0.5 {
+                level = 1.0;
+            }
+            (instance.base_color.without_alpha() * level).with_alpha(1.0)
+        }
+    }
+}
+
+/// Shadow maps: the "shadows" scene darkens where the objects block the
+/// sun and the spot light (a large share of the floor is darker than
+/// without shadows, and nothing is brighter), and a user material that
+/// calls `shadow_visibility` itself agrees on both backends too.
+#[test]
+fn shadows_darken_and_user_materials_can_look_them_up() {
+    let shadowed = scene("shadows", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    let mut unshadowed = shadowed.clone();
+    unshadowed.shadows.lights.clear();
+    let (a, b) = (
+        SoftBackend::new().render(&shadowed).expect("CPU render"),
+        SoftBackend::new().render(&unshadowed).expect("CPU render"),
+    );
+    let (mut darker, mut brighter) = (0usize, 0usize);
+    for (p, q) in a.pixels().iter().zip(b.pixels()) {
+        let (p, q) = (p.to_array(), q.to_array());
+        let sum = |c: [u8; 4]| c[..3].iter().map(|&v| v as u32).sum::<u32>();
+        if sum(p) + 6 < sum(q) {
+            darker += 1;
+        }
+        if sum(p) > sum(q) {
+            brighter += 1;
+        }
+    }
+    let share = darker as f64 / a.pixels().len() as f64;
+    println!(
+        "shadows: {:.1}% of the image darker than without shadows",
+        100.0 * share
+    );
+    assert!(share > 0.05, "too few shadowed pixels: {share}");
+    assert_eq!(brighter, 0, "shadows never add light");
+
+    let mut toon = shadowed.clone();
+    for inst in &mut toon.instances {
+        let base = inst.material.base_color;
+        inst.material = shaders::Material::custom::<shadowed_toon::Shader>(shaders::NoParams);
+        inst.material.base_color = base;
+    }
+    check_scene("shadowed_toon_material", &toon, 0.35);
+}

@@ -10,6 +10,8 @@
 //! | [`MAX_DECODE_PIXELS`] | 2²⁶ = 67 108 864 (8192 × 8192) | pixels of a decoded PNG, by default | [`DecodeLimits::max_pixels`] |
 //! | [`MAX_DECODER_BYTES`] | 64 MiB | the PNG decoder's own working memory (chunks, zlib state), by default | [`DecodeLimits::max_decoder_bytes`] |
 //! | [`MAX_LIGHTS`](crate::MAX_LIGHTS) | see there | lights in a scene | [`Scene::validate`](crate::Scene::validate) |
+//! | [`MAX_SHADOW_MAPS`](crate::shadow::MAX_SHADOW_MAPS) | 4 | shadow-casting lights in a scene | [`Scene::validate`](crate::Scene::validate) |
+//! | [`MAX_SHADOW_MAP_SIZE`](crate::shadow::MAX_SHADOW_MAP_SIZE) | 4096 | the side of every shadow map | [`Scene::validate`](crate::Scene::validate), [`ShadowMaps::new`](crate::ShadowMaps::new) |
 //!
 //! 16384 is what WebGPU adapters commonly allow for a 2D texture
 //! (`max_texture_dimension_2d`; Mesa's lavapipe and most desktop GPUs);
@@ -18,7 +20,9 @@
 //! at most `4 · max_pixels` bytes for its pixels (256 MiB by default) plus
 //! the decoder's working memory; a texture adds 16 bytes a texel (its
 //! linear copy for the CPU sampler); the CPU backend's target is 8 bytes a
-//! pixel (colour and depth) plus the 4 of the output image. Every one of
+//! pixel (colour and depth) plus the 4 of the output image; shadow maps
+//! add 4 bytes a texel per map on both backends (at most 4 · 4096² · 4 B =
+//! 256 MiB) and, on the CPU, a depth pass target of 8 bytes a texel. Every one of
 //! these allocations is fallible: too little memory is an
 //! [`ImageError::OutOfMemory`](crate::ImageError::OutOfMemory) (or the
 //! backend's equivalent), never an abort.

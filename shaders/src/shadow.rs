@@ -294,12 +294,18 @@ impl ShadowMaps {
 
     /// The texels of map `layer`, row-major (`None` past the last map).
     pub fn layer(&self, layer: usize) -> Option<&[f32]> {
+        if layer >= self.layers() {
+            return None;
+        }
         let n = (self.size as usize) * (self.size as usize);
         self.depth.get(layer * n..(layer + 1) * n)
     }
 
     /// The texels of map `layer`, to be filled by a depth pass.
     pub fn layer_mut(&mut self, layer: usize) -> Option<&mut [f32]> {
+        if layer >= self.layers() {
+            return None;
+        }
         let n = (self.size as usize) * (self.size as usize);
         self.depth.get_mut(layer * n..(layer + 1) * n)
     }

@@ -98,7 +98,13 @@
 //!   [`MAX_PARAMS_SIZE`](crate::program::MAX_PARAMS_SIZE) bytes; group 1
 //!   binding 1), and `name: &Texture` for each texture, in the order of the
 //!   material's [`textures`](crate::Material::textures) (group 2, texture
-//!   and sampler; sampled with `name.sample(uv)`, in fragment stages only).
+//!   and sampler; sampled with `name.sample(uv)`, in fragment stages only),
+//!   and `shadow_maps: &ShadowMaps`, the frame's shadow maps (group 0,
+//!   a `texture_depth_2d_array` and a comparison sampler; fragment stages
+//!   only): pass it to [`shadow_visibility`](crate::shadow::shadow_visibility)
+//!   or [`light_surface_shadowed`](crate::shading::lighting::light_surface_shadowed),
+//!   or look a map up with `shadow_maps.compare(map, uv, reference)`
+//!   (2×2 PCF, `textureSampleCompareLevel` in WGSL).
 //!   Helper functions take the same bindings and pass them on by name; in
 //!   WGSL they are module-scope variables.
 //! - Varyings are declared with [`varyings!`](crate::varyings): points,
@@ -110,13 +116,13 @@
 //!
 //! | construct | notes |
 //! |---|---|
-//! | types | `f32`, `u32`, `i32`, `bool`; `Point2/3`, `Vec2/3`, `Normal3`, `Dir3` of any frame; `ClipPoint`; `Color<LinearRgb>`, `Color<LinearRgba>`; `Mat4<S, D>`; `GpuNormalMatrix<S, D>`; arrays; structs declared with `wgsl_struct!`, `varyings!` or in the module |
+//! | types | `f32`, `u32`, `i32`, `bool`; `Point2/3`, `Vec2/3`, `Normal3`, `Dir3` of any frame; `ClipPoint`, `ClipPointOf<V>`; `Color<LinearRgb>`, `Color<LinearRgba>`; `Mat4<S, D>`; `GpuNormalMatrix<S, D>`; arrays; structs declared with `wgsl_struct!`, `varyings!` or in the module |
 //! | items | `use`, `const`, structs, `varyings!`/`wgsl_struct!`, free non-generic functions |
 //! | statements | `let`, `let mut`, `let x: T`, assignment and compound assignment to locals and their fields, `if`/`else`, `for i in a..b`, `while`, `break`, `continue`, `return` |
 //! | expressions | literals, locals, constants (`Vec3::ZERO`, `Color::<LinearRgb>::WHITE`, `f32::consts::PI`, …), fields, indexing, `+ - * / %`, comparisons, `&& \|\| !`, `as` between `f32`/`u32`/`i32`/`usize`, struct literals, `if c { a } else { b }` on two values, calls of shader functions |
 //! | constructors | `Vec3::new`, `Point3::new`, `Normal3::new`, `Vec2::new`, `Point2::new`, `ClipPoint::new`, `Color::<LinearRgb(a)>::new`, `linear_rgb`, `linear_rgba`, `lerp(a, b, t)` (as `a + (b − a)·t`), `f32::max(a, b)` and the other `f32` functions below |
 //! | methods | `dot cross length length_squared distance distance_squared max min clamp abs sqrt powf exp exp2 ln log2 sin cos tan asin acos atan atan2 floor ceil trunc fract recip saturate mul_elements to_vec to_normal truncate with_alpha without_alpha r g b a x y z w` |
-//! | transforms | `m.transform_point(p)` (w = 1), `m.transform_vector(v)` (w = 0), `m.project(p)` to clip space, `Mat4 * Mat4`, `normal_matrix * normal` ([`shader_ops`](crate::shader_ops)) |
+//! | transforms | `m.transform_point(p)` (w = 1), `m.transform_vector(v)` (w = 0), `m.project(p)` to the clip space of `m`'s camera (`ClipPoint`, or `ClipPointOf<LightView>` for a light's matrix), `Mat4 * Mat4`, `normal_matrix * normal` ([`shader_ops`](crate::shader_ops)) |
 //!
 //! Rust's semantics are kept where WGSL differs: `fract` keeps the sign
 //! (`x − trunc(x)`), `lerp` has typed-math's operation order. Left out on

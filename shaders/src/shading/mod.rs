@@ -13,7 +13,9 @@
 //!
 //! with `albedo = base · vertex_colour`, `n` the normalized interpolated
 //! world normal, `radiance = colour · intensity` (divided by `1 + d²` for a
-//! point light at distance `d`), `l` the unit direction to the light, and
+//! point or spot light at distance `d`, times a spot light's cone factor,
+//! times the light's [shadow visibility](crate::shadow) when it casts
+//! shadows), `l` the unit direction to the light, and
 //! `h = normalize(l + to_eye)`. Alpha is the albedo's alpha.
 
 pub mod blinn_phong;
