@@ -571,3 +571,48 @@ fn shadows_darken_and_user_materials_can_look_them_up() {
     }
     check_scene("shadowed_toon_material", &toon, 0.35);
 }
+
+/// Awkward shadow set-ups render on both backends without an error and
+/// agree: a 1-texel map, a straight-down sun, a spot light inside a caster,
+/// and a floor a thousand times the objects' size (a coarse map).
+#[test]
+fn awkward_shadow_setups_agree() {
+    use shaders::{Instance, Light, Material, Shading, generate};
+    use typed_math::{Dir3, Mat4, Point3, degs, linear_rgb, linear_rgba};
+    let base = || {
+        scene("shadows", WIDTH, HEIGHT)
+            .expect("known scene")
+            .expect("scene builds")
+    };
+    let mut tiny = base();
+    tiny.shadows.map_size = 1;
+    let mut overhead = base();
+    overhead.lights[0] = Light::Directional {
+        direction: Dir3::NEG_Y,
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 0.6,
+    };
+    let mut inside = base();
+    inside.lights[1] = Light::Spot {
+        position: Point3::new(0.9, 0.9, 0.2),
+        direction: Dir3::NEG_Y,
+        inner_angle: degs(10.0),
+        outer_angle: degs(60.0),
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 4.0,
+    };
+    let mut huge = base();
+    huge.add(Instance {
+        mesh: std::sync::Arc::new(generate::plane(2000.0, 2000.0, 1, 1).expect("plane")),
+        transform: Mat4::translate(typed_math::Vec3::new(0.0, -0.01, 0.0)),
+        material: Material::new(Shading::Lambert, linear_rgba(0.5, 0.5, 0.5, 1.0)),
+    });
+    for (name, scene) in [
+        ("shadows_one_texel", tiny),
+        ("shadows_overhead_sun", overhead),
+        ("shadows_spot_inside_caster", inside),
+        ("shadows_coarse_map", huge),
+    ] {
+        check_scene(name, &scene, 0.2);
+    }
+}

@@ -15,7 +15,7 @@ use typed_math::{ClipPoint, ClipPointOf, Color, LinearRgba};
 use crate::backend::SoftError;
 use crate::pipeline::Rasterizer;
 use crate::state::{CullMode, PipelineState};
-use crate::target::{ColorFormat, Target};
+use crate::target::{ColorFormat, TILE, Target};
 
 /// The depth pass's target and the maps it fills, kept between frames.
 #[derive(Default)]
@@ -30,6 +30,23 @@ pub(crate) struct ShadowPass {
 /// rasterizer's.
 fn rasterizer_clip(p: ClipPointOf<shaders::LightView>) -> ClipPoint {
     ClipPoint::new(p.x(), p.y(), p.z(), p.w())
+}
+
+/// The target's depth buffer (stored tile by tile) into `out`, row-major:
+/// each row of a tile is contiguous, so the copy goes a tile row at a time.
+fn copy_depth(target: &Target, out: &mut [f32]) {
+    let (w, h) = (target.width(), target.height());
+    for (y, row) in out
+        .chunks_exact_mut(w as usize)
+        .take(h as usize)
+        .enumerate()
+    {
+        for x0 in (0..w).step_by(TILE as usize) {
+            let n = TILE.min(w - x0) as usize;
+            let from = target.offset(x0, y as u32);
+            row[x0 as usize..x0 as usize + n].copy_from_slice(&target.depth[from..from + n]);
+        }
+    }
 }
 
 impl ShadowPass {
@@ -88,11 +105,7 @@ impl ShadowPass {
                 )?;
             }
             let layer = maps.layer_mut(k).expect("allocated for `count` layers");
-            for (y, row) in layer.chunks_exact_mut(size as usize).enumerate() {
-                for (x, texel) in row.iter_mut().enumerate() {
-                    *texel = target.depth_at(x as u32, y as u32).unwrap_or(1.0);
-                }
-            }
+            copy_depth(target, layer);
         }
         Ok(maps)
     }
