@@ -143,6 +143,7 @@ impl GpuBackend {
         self.uniforms = None;
         self.resources = Resources::default();
         self.pipelines.forget();
+        self.shadows.forget();
     }
 
     fn render_inner(

@@ -223,6 +223,14 @@ impl ShadowPass {
         }
     }
 
+    /// After a device error: the maps and uniform slots are recreated by
+    /// the next [`prepare`](Self::prepare), so that an object left invalid
+    /// cannot fail later frames.
+    pub fn forget(&mut self) {
+        self.maps.size = 0;
+        self.slots = None;
+    }
+
     /// The frame bind group (uniforms and shadow maps) for the main pass.
     pub fn frame_group(&self) -> &wgpu::BindGroup {
         &self.maps.frame_group

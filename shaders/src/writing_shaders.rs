@@ -89,7 +89,9 @@
 //!   by value, and returns `(ClipPoint, YourVaryings)`.
 //! - The fragment stage takes its bindings, the varyings by value and
 //!   optionally a [`FragmentInput`](crate::FragmentInput) (pixel centre,
-//!   depth, facing), and returns `Color<LinearRgba>`.
+//!   depth, facing), and returns `Color<LinearRgba>`: linear radiance,
+//!   which both backends then pass through the scene's exposure and tone
+//!   curve ([`tone`](crate::tone); off by default) before blending.
 //! - A reference parameter is a binding, named by what it binds:
 //!   `frame: &FrameUniforms` (camera, lights, ambient; group 0),
 //!   `instance: &InstanceUniforms` (transforms and the standard material
