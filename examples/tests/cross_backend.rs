@@ -616,3 +616,59 @@ fn awkward_shadow_setups_agree() {
         check_scene(name, &scene, 0.2);
     }
 }
+
+/// The visibility of the frame's first light as grey, so that any
+/// difference between the CPU's PCF and the GPU's comparison sampler shows
+/// in the image directly.
+mod visibility_grey {
+    use shaders::shading::SurfaceVaryings;
+    use shaders::{FrameUniforms, InstanceUniforms, ShadowMaps, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba};
+
+    shaders::shader! {
+        #![uses(shaders::shading::surface, shaders::shading::lighting, shaders::shadow)]
+        use shaders::shading::surface::surface_vertex;
+        use shaders::shading::lighting::{sample_light, unit_normal};
+        use shaders::shadow::shadow_visibility;
+
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+            surface_vertex(instance, v)
+        }
+
+        #[fragment]
+        pub fn fragment(
+            frame: &FrameUniforms,
+            shadow_maps: &ShadowMaps,
+            v: SurfaceVaryings,
+        ) -> Color<LinearRgba> {
+            let n = unit_normal(v.world_normal);
+            let light = sample_light(frame, 0, v.world_position);
+            let lit = shadow_visibility(frame, shadow_maps, 0, v.world_position, n, light.to_light);
+            Color::<LinearRgb>::new(lit, lit, lit).with_alpha(1.0)
+        }
+    }
+}
+
+/// The shadow visibility itself (grey, 0 to 1) on both backends, the most
+/// sensitive view of the CPU's PCF against the comparison sampler.
+/// Measured on lavapipe (2026-12-16): 100 of 49 152 pixels differ at all,
+/// 2 by more than 2/255 (7/255 at near-black, where sRGB is steepest: a
+/// visibility difference of about 0.002), so it misses the common
+/// tolerance's 4/255 bound. Quantizing the CPU's weights to 8 sub-texel
+/// bits made it worse (12/255), so lavapipe's weights are float; the
+/// likely cause is the depth maps themselves (soft-raster's depth plane
+/// through the snapped vertices, issue 10 part 1). Run it with
+/// `--ignored` once that part is in.
+#[test]
+#[ignore = "2 of 49 152 pixels beyond 4/255 until depth planes match lavapipe's (issue 10 part 1)"]
+fn shadow_visibility_agrees_texel_for_texel() {
+    let mut scene = scene("shadows", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    scene.clear_color = typed_math::linear_rgba(0.2, 0.0, 0.0, 1.0);
+    for inst in &mut scene.instances {
+        inst.material = shaders::Material::custom::<visibility_grey::Shader>(shaders::NoParams);
+    }
+    check_scene("shadow_visibility_grey", &scene, 0.35);
+}
