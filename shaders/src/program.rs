@@ -21,7 +21,7 @@ use std::sync::Arc;
 use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
 
 use crate::layout::{WgslMember, WgslStruct, WgslType};
-use crate::shadow::{ShadowMaps, ShadowUniform};
+use crate::shadow::{MAX_SHADOW_MAPS, ShadowMaps, ShadowUniform};
 use crate::texture::Texture;
 use crate::uniforms::{
     FrameUniforms, InstanceUniforms, LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT, LightUniform,
@@ -374,6 +374,7 @@ pub fn wgsl_declarations() -> String {
     format!(
         "// Generated from the Rust declarations in shaders/src; do not edit.\n\
          const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;\n\
+         const MAX_SHADOW_MAPS: u32 = {MAX_SHADOW_MAPS}u;\n\
          const LIGHT_DIRECTIONAL: u32 = {LIGHT_DIRECTIONAL}u;\n\
          const LIGHT_POINT: u32 = {LIGHT_POINT}u;\n\
          const LIGHT_SPOT: u32 = {LIGHT_SPOT}u;\n\n{}\n{}\n{}\n{}\n{}\n\

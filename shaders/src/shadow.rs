@@ -347,7 +347,7 @@ impl ShadowMaps {
 
 crate::shader! {
     use crate::shader_ops::prelude::*;
-    use crate::uniforms::FrameUniforms;
+    use crate::uniforms::{FrameUniforms, MAX_LIGHTS};
 
     /// Largest `tan θ` the slope-scaled bias uses (θ ≈ 83°): grazing
     /// surfaces would otherwise get a bias that detaches every shadow.
@@ -365,9 +365,10 @@ crate::shader! {
         n: Vec3<World>,
         to_light: Vec3<World>,
     ) -> f32 {
-        let index = frame.lights[light as usize].shadow;
+        // Indices clamped like WGSL's, so a bad index cannot panic on the CPU.
+        let index = frame.lights[light.min(MAX_LIGHTS as u32 - 1) as usize].shadow;
         let mut visibility = 1.0;
-        if index < frame.shadow_count {
+        if index < frame.shadow_count.min(MAX_SHADOW_MAPS as u32) {
             let s = frame.shadows[index as usize];
             let cos = n.dot(to_light).clamp(0.01, 1.0);
             let tan = ((1.0 - cos * cos).max(0.0).sqrt() / cos).min(MAX_BIAS_SLOPE);

@@ -271,3 +271,22 @@ fn the_depth_pass_and_the_lookup_are_valid_wgsl() {
         assert!(wgsl.contains("var shadow_maps: texture_depth_2d_array;"));
     }
 }
+
+#[test]
+fn bad_indices_in_the_lookup_are_clamped_not_panics() {
+    let mut scene = scene_with(&[sun()]);
+    scene.shadows.lights = vec![0];
+    let mut frame = scene.frame_uniforms().unwrap();
+    let maps = ShadowMaps::new(4, 1).unwrap();
+    let (p, n) = (Point3::ORIGIN, Vec3::Y);
+    // A light index past the array reads the last light (no map: lit).
+    let v = shaders::shadow::shadow_visibility(&frame, &maps, 1000, p, n, n);
+    assert_eq!(v, 1.0);
+    // A shadow count past the array is clamped to it.
+    frame.shadow_count = 1000;
+    frame.lights[0].shadow = 7;
+    let v = shaders::shadow::shadow_visibility(&frame, &maps, 0, p, n, n);
+    assert_eq!(v, 1.0);
+    let l = shaders::shading::lighting::sample_light(&frame, 1000, p);
+    assert!(l.radiance.to_array().iter().all(|c| c.is_finite()));
+}

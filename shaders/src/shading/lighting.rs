@@ -40,12 +40,13 @@ crate::shader! {
         pub to_light: Vec3<World>,
     }
 
-    /// Light `i` of the frame at world position `p`: point and spot lights
+    /// Light `i` of the frame (clamped to the array) at world position `p`:
+    /// point and spot lights
     /// fall off as `1 / (1 + d²)`; a spot light's cone scales it by
     /// `clamp((cos α − cos outer) / (cos inner − cos outer), 0, 1)`, with α
     /// the angle between its axis and the ray to `p`.
     pub fn sample_light(frame: &FrameUniforms, i: u32, p: Point3<World>) -> LightSample {
-        let light = frame.lights[i as usize];
+        let light = frame.lights[i.min(MAX_LIGHTS as u32 - 1) as usize];
         let mut radiance = light.color * light.intensity;
         let mut l = light.to_light;
         if light.kind == LIGHT_POINT || light.kind == LIGHT_SPOT {
