@@ -542,3 +542,184 @@ fn grazing_checker_trilinear() {
         "bilinear {without} vs trilinear {with_mips}"
     );
 }
+
+/// A user material that looks shadows up itself: the frame's first light
+/// through `shadow_visibility`, in a stepped (toon) ramp.
+mod shadowed_toon {
+    use shaders::shading::SurfaceVaryings;
+    use shaders::{FrameUniforms, InstanceUniforms, ShadowMaps, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba};
+
+    shaders::shader! {
+        #![uses(shaders::shading::surface, shaders::shading::lighting, shaders::shadow)]
+        use shaders::shading::surface::surface_vertex;
+        use shaders::shading::lighting::{sample_light, unit_normal};
+        use shaders::shadow::shadow_visibility;
+
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+            surface_vertex(instance, v)
+        }
+
+        #[fragment]
+        pub fn fragment(
+            frame: &FrameUniforms,
+            instance: &InstanceUniforms,
+            shadow_maps: &ShadowMaps,
+            v: SurfaceVaryings,
+        ) -> Color<LinearRgba> {
+            let n = unit_normal(v.world_normal);
+            let light = sample_light(frame, 0, v.world_position);
+            let lit = shadow_visibility(frame, shadow_maps, 0, v.world_position, n, light.to_light);
+            let mut level = 0.3;
+            if n.dot(light.to_light) * lit > 0.5 {
+                level = 1.0;
+            }
+            (instance.base_color.without_alpha() * level).with_alpha(1.0)
+        }
+    }
+}
+
+/// Shadow maps: the "shadows" scene darkens where the objects block the
+/// sun and the spot light (a large share of the floor is darker than
+/// without shadows, and nothing is brighter), and a user material that
+/// calls `shadow_visibility` itself agrees on both backends too.
+#[test]
+fn shadows_darken_and_user_materials_can_look_them_up() {
+    let shadowed = scene("shadows", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    let mut unshadowed = shadowed.clone();
+    unshadowed.shadows.lights.clear();
+    let (a, b) = (
+        SoftBackend::new().render(&shadowed).expect("CPU render"),
+        SoftBackend::new().render(&unshadowed).expect("CPU render"),
+    );
+    let (mut darker, mut brighter) = (0usize, 0usize);
+    for (p, q) in a.pixels().iter().zip(b.pixels()) {
+        let (p, q) = (p.to_array(), q.to_array());
+        let sum = |c: [u8; 4]| c[..3].iter().map(|&v| v as u32).sum::<u32>();
+        if sum(p) + 6 < sum(q) {
+            darker += 1;
+        }
+        if sum(p) > sum(q) {
+            brighter += 1;
+        }
+    }
+    let share = darker as f64 / a.pixels().len() as f64;
+    println!(
+        "shadows: {:.1}% of the image darker than without shadows",
+        100.0 * share
+    );
+    assert!(share > 0.05, "too few shadowed pixels: {share}");
+    assert_eq!(brighter, 0, "shadows never add light");
+
+    let mut toon = shadowed.clone();
+    for inst in &mut toon.instances {
+        let base = inst.material.base_color;
+        inst.material = shaders::Material::custom::<shadowed_toon::Shader>(shaders::NoParams);
+        inst.material.base_color = base;
+    }
+    check_scene("shadowed_toon_material", &toon, 0.35);
+}
+
+/// Awkward shadow set-ups render on both backends without an error and
+/// agree: a 1-texel map, a straight-down sun, a spot light inside a caster,
+/// and a floor a thousand times the objects' size (a coarse map).
+#[test]
+fn awkward_shadow_setups_agree() {
+    use shaders::{Instance, Light, Material, Shading, generate};
+    use typed_math::{Dir3, Mat4, Point3, degs, linear_rgb, linear_rgba};
+    let base = || {
+        scene("shadows", WIDTH, HEIGHT)
+            .expect("known scene")
+            .expect("scene builds")
+    };
+    let mut tiny = base();
+    tiny.shadows.map_size = 1;
+    let mut overhead = base();
+    overhead.lights[0] = Light::Directional {
+        direction: Dir3::NEG_Y,
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 0.6,
+    };
+    let mut inside = base();
+    inside.lights[1] = Light::Spot {
+        position: Point3::new(0.9, 0.9, 0.2),
+        direction: Dir3::NEG_Y,
+        inner_angle: degs(10.0),
+        outer_angle: degs(60.0),
+        color: linear_rgb(1.0, 1.0, 1.0),
+        intensity: 4.0,
+    };
+    let mut huge = base();
+    huge.add(Instance {
+        mesh: std::sync::Arc::new(generate::plane(2000.0, 2000.0, 1, 1).expect("plane")),
+        transform: Mat4::translate(typed_math::Vec3::new(0.0, -0.01, 0.0)),
+        material: Material::new(Shading::Lambert, linear_rgba(0.5, 0.5, 0.5, 1.0)),
+    });
+    for (name, scene) in [
+        ("shadows_one_texel", tiny),
+        ("shadows_overhead_sun", overhead),
+        ("shadows_spot_inside_caster", inside),
+        ("shadows_coarse_map", huge),
+    ] {
+        check_scene(name, &scene, 0.2);
+    }
+}
+
+/// The visibility of the frame's first light as grey, so that any
+/// difference between the CPU's PCF and the GPU's comparison sampler shows
+/// in the image directly.
+mod visibility_grey {
+    use shaders::shading::SurfaceVaryings;
+    use shaders::{FrameUniforms, InstanceUniforms, ShadowMaps, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba};
+
+    shaders::shader! {
+        #![uses(shaders::shading::surface, shaders::shading::lighting, shaders::shadow)]
+        use shaders::shading::surface::surface_vertex;
+        use shaders::shading::lighting::{sample_light, unit_normal};
+        use shaders::shadow::shadow_visibility;
+
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SurfaceVaryings) {
+            surface_vertex(instance, v)
+        }
+
+        #[fragment]
+        pub fn fragment(
+            frame: &FrameUniforms,
+            shadow_maps: &ShadowMaps,
+            v: SurfaceVaryings,
+        ) -> Color<LinearRgba> {
+            let n = unit_normal(v.world_normal);
+            let light = sample_light(frame, 0, v.world_position);
+            let lit = shadow_visibility(frame, shadow_maps, 0, v.world_position, n, light.to_light);
+            Color::<LinearRgb>::new(lit, lit, lit).with_alpha(1.0)
+        }
+    }
+}
+
+/// The shadow visibility itself (grey, 0 to 1) on both backends, the most
+/// sensitive view of the CPU's PCF against the comparison sampler.
+/// Measured on lavapipe (2026-12-16): 100 of 49 152 pixels differ at all,
+/// 2 by more than 2/255 (7/255 at near-black, where sRGB is steepest: a
+/// visibility difference of about 0.002), so it misses the common
+/// tolerance's 4/255 bound. Quantizing the CPU's weights to 8 sub-texel
+/// bits made it worse (12/255), so lavapipe's weights are float; the
+/// likely cause is the depth maps themselves (soft-raster's depth plane
+/// through the snapped vertices, issue 10 part 1). Run it with
+/// `--ignored` once that part is in.
+#[test]
+#[ignore = "2 of 49 152 pixels beyond 4/255 until depth planes match lavapipe's (issue 10 part 1)"]
+fn shadow_visibility_agrees_texel_for_texel() {
+    let mut scene = scene("shadows", WIDTH, HEIGHT)
+        .expect("known scene")
+        .expect("scene builds");
+    scene.clear_color = typed_math::linear_rgba(0.2, 0.0, 0.0, 1.0);
+    for inst in &mut scene.instances {
+        inst.material = shaders::Material::custom::<visibility_grey::Shader>(shaders::NoParams);
+    }
+    check_scene("shadow_visibility_grey", &scene, 0.35);
+}
