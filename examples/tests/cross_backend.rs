@@ -447,3 +447,19 @@ fn grazing_checker_trilinear() {
         "bilinear {without} vs trilinear {with_mips}"
     );
 }
+
+/// The sky: six distinct faces seen towards a cube corner (face
+/// selection, the three seams and the corner on both backends), and a
+/// gradient sky reflected by a sphere above a lit floor, the sky added
+/// after the opaque objects.
+#[test]
+fn sky_faces() {
+    let scene = examples::texture_scenes::sky_faces(WIDTH, HEIGHT).expect("scene builds");
+    check_scene("sky_faces", &scene, 0.5);
+}
+
+#[test]
+fn sky_reflections() {
+    let scene = examples::texture_scenes::sky_reflections(WIDTH, HEIGHT).expect("scene builds");
+    check_scene("sky_reflections", &scene, 0.5);
+}

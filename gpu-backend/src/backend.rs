@@ -209,7 +209,7 @@ impl GpuBackend {
                     pipelines.prepare(&ctx.device, program.as_ref(), m.raster_state(), format)?;
                 resources.mesh(&ctx.device, &inst.mesh);
                 let textures = (program.texture_count() > 0).then(|| {
-                    let layout = pipelines.texture_layout(program.texture_count());
+                    let layout = pipelines.texture_layout(program.as_ref());
                     resources
                         .texture_group(&ctx.device, &ctx.queue, layout, &m.textures)
                         .clone()

@@ -28,6 +28,9 @@ pub(crate) struct Pipelines {
     texture_layouts: Vec<wgpu::BindGroupLayout>,
     /// `pipeline_layouts[n]`: the layout of every program with `n` textures.
     pipeline_layouts: Vec<wgpu::PipelineLayout>,
+    /// The group 2 and pipeline layouts of programs with cube maps, by
+    /// texture count and cube-slot mask, made when first needed.
+    cube_layouts: HashMap<(usize, u32), (wgpu::BindGroupLayout, wgpu::PipelineLayout)>,
     modules: HashMap<TypeId, wgpu::ShaderModule>,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
@@ -65,15 +68,31 @@ pub(crate) fn texture_sampler_layout(
     label: &str,
     count: usize,
 ) -> wgpu::BindGroupLayout {
+    texture_sampler_layout_with_cubes(device, label, count, 0)
+}
+
+/// [`texture_sampler_layout`] with the textures whose bit is set in
+/// `cubes` seen as cube maps (`texture_cube<f32>`).
+pub(crate) fn texture_sampler_layout_with_cubes(
+    device: &wgpu::Device,
+    label: &str,
+    count: usize,
+    cubes: u32,
+) -> wgpu::BindGroupLayout {
     let entries: Vec<wgpu::BindGroupLayoutEntry> = (0..count as u32)
         .flat_map(|i| {
+            let view_dimension = if cubes >> i & 1 != 0 {
+                wgpu::TextureViewDimension::Cube
+            } else {
+                wgpu::TextureViewDimension::D2
+            };
             [
                 wgpu::BindGroupLayoutEntry {
                     binding: 2 * i,
                     visibility: wgpu::ShaderStages::FRAGMENT,
                     ty: wgpu::BindingType::Texture {
                         sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
+                        view_dimension,
                         multisampled: false,
                     },
                     count: None,
@@ -206,6 +225,7 @@ impl Pipelines {
             instance_layout,
             texture_layouts,
             pipeline_layouts,
+            cube_layouts: HashMap::new(),
             modules: HashMap::new(),
             pipelines: HashMap::new(),
         }
@@ -217,10 +237,15 @@ impl Pipelines {
         self.pipelines.clear();
     }
 
-    /// The group 2 layout of a program with `count` textures (1 to
-    /// [`MAX_TEXTURES`], checked by [`check_program`]).
-    pub fn texture_layout(&self, count: usize) -> &wgpu::BindGroupLayout {
-        &self.texture_layouts[count - 1]
+    /// The group 2 layout of `program` (1 to [`MAX_TEXTURES`] textures,
+    /// checked by [`check_program`]; with cube maps, made by
+    /// [`prepare`](Self::prepare)).
+    pub fn texture_layout(&self, program: &dyn DynProgram) -> &wgpu::BindGroupLayout {
+        let (count, cubes) = (program.texture_count(), cube_mask(program));
+        match self.cube_layouts.get(&(count, cubes)) {
+            Some((group, _)) => group,
+            None => &self.texture_layouts[count - 1],
+        }
     }
 
     /// The cached pipeline of `key`, made by [`prepare`](Self::prepare).
@@ -263,7 +288,26 @@ impl Pipelines {
                 slot.insert(module)
             }
         };
-        let layout = &self.pipeline_layouts[program.texture_count()];
+        let (count, cubes) = (program.texture_count(), cube_mask(program));
+        if cubes != 0 && !self.cube_layouts.contains_key(&(count, cubes)) {
+            let group =
+                texture_sampler_layout_with_cubes(device, "material textures", count, cubes);
+            let groups = [
+                Some(&self.frame_layout),
+                Some(&self.instance_layout),
+                Some(&group),
+            ];
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("program with cube maps"),
+                bind_group_layouts: &groups,
+                immediate_size: 0,
+            });
+            self.cube_layouts.insert((count, cubes), (group, layout));
+        }
+        let layout = match self.cube_layouts.get(&(count, cubes)) {
+            Some((_, layout)) => layout,
+            None => &self.pipeline_layouts[count],
+        };
         let (pipeline, error) = caught(device, || {
             create_pipeline(device, program.name(), module, layout, state, format)
         });
@@ -276,6 +320,16 @@ impl Pipelines {
         self.pipelines.insert(key, pipeline);
         Ok(key)
     }
+}
+
+/// Bit `i` set: texture slot `i` of `program` is a cube map.
+fn cube_mask(program: &dyn DynProgram) -> u32 {
+    (0..program.texture_count().min(32))
+        .filter(|&i| {
+            shaders::cubemap::slot_kind(program.texture_kinds(), i)
+                == shaders::cubemap::TextureKind::Cube
+        })
+        .fold(0, |mask, i| mask | 1 << i)
 }
 
 /// Refuses a program over the limits of the binding model.

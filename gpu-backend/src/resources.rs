@@ -131,10 +131,62 @@ impl Resources {
     }
 }
 
+/// Uploads a cube map: six `Rgba8UnormSrgb` layers seen as a cube, with a
+/// bilinear sampler (Vulkan filters cube maps seamlessly).
+fn upload_cube(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    cube: &shaders::cubemap::CubeTexture,
+) -> GpuTexture {
+    let side = cube.side();
+    let mut bytes = Vec::new();
+    for face in shaders::cubemap::CubeFace::ALL {
+        bytes.extend_from_slice(cube.face(face).as_bytes());
+    }
+    let gpu = device.create_texture_with_data(
+        queue,
+        &wgpu::TextureDescriptor {
+            label: Some("cube map"),
+            size: wgpu::Extent3d {
+                width: side,
+                height: side,
+                depth_or_array_layers: 6,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        &bytes,
+    );
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("cube map sampler"),
+        address_mode_u: wgpu::AddressMode::ClampToEdge,
+        address_mode_v: wgpu::AddressMode::ClampToEdge,
+        address_mode_w: wgpu::AddressMode::ClampToEdge,
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        ..Default::default()
+    });
+    GpuTexture {
+        view: gpu.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::Cube),
+            ..Default::default()
+        }),
+        sampler,
+    }
+}
+
 /// Uploads `texture` (sRGB8) with its sampler: under trilinear filtering
 /// with the mip chain the CPU generated (so both backends filter the same
 /// texels), else the base level alone.
 fn upload(device: &wgpu::Device, queue: &wgpu::Queue, texture: &Texture) -> GpuTexture {
+    if let Some(cube) = texture.cube() {
+        return upload_cube(device, queue, cube);
+    }
     let image = texture.image();
     let trilinear = texture.filter() == FilterMode::Trilinear;
     let levels = if trilinear { texture.level_count() } else { 1 };

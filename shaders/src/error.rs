@@ -115,6 +115,13 @@ pub enum SizeProblem {
         /// Which limit (e.g. `"DecodeLimits::max_pixels"`).
         limit: &'static str,
     },
+    /// A cube-map face that is not a square of the first face's size.
+    CubeFace {
+        /// Which face (0 to 5).
+        face: u8,
+        /// The first face's side.
+        side: u32,
+    },
 }
 
 /// An image that could not be created, read or written.
@@ -182,6 +189,10 @@ impl fmt::Display for ImageError {
                     f,
                     "image size {width}×{height} has {} pixels, too many: at most {max} are allowed ({limit})",
                     *width as u64 * *height as u64
+                ),
+                SizeProblem::CubeFace { face, side } => write!(
+                    f,
+                    "cube face {face} is {width}×{height}: the six faces of a cube map must be squares of one size ({side}×{side}, the first face's)"
                 ),
             },
             Self::OutOfMemory {
@@ -291,6 +302,18 @@ pub enum SceneError {
         /// Textures the material has.
         got: usize,
     },
+    /// A material's texture is not of the kind its program's slot declares
+    /// (a 2D texture where a cube map is sampled, or the reverse).
+    TextureKind {
+        /// Instance number.
+        instance: usize,
+        /// The program's name.
+        program: &'static str,
+        /// The texture slot.
+        slot: usize,
+        /// What the program samples there.
+        expected: crate::cubemap::TextureKind,
+    },
 }
 
 impl fmt::Display for SceneError {
@@ -354,6 +377,15 @@ impl fmt::Display for SceneError {
                     "instance {instance}: program `{program}` binds {expected} texture(s) but its material has {got}"
                 )
             }
+            Self::TextureKind {
+                instance,
+                program,
+                slot,
+                expected,
+            } => write!(
+                f,
+                "instance {instance}: program `{program}` samples texture {slot} as a {expected}, but the material's texture {slot} is not one"
+            ),
         }
     }
 }

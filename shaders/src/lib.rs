@@ -54,6 +54,7 @@ pub use shader_macros::shader;
 pub use typed_math;
 
 pub mod backend;
+pub mod cubemap;
 pub mod derivatives;
 pub mod error;
 mod id;
@@ -68,6 +69,7 @@ pub mod raster_state;
 pub mod scene;
 pub mod shader_ops;
 pub mod shading;
+pub mod sky;
 pub mod sprites;
 pub mod text;
 pub mod texture;

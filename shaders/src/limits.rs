@@ -6,6 +6,7 @@
 //! |---|---|---|---|
 //! | [`MAX_IMAGE_SIDE`] | 32768 | any [`Image`](crate::Image) side (in memory, encoded, decoded) | [`Image`](crate::Image) constructors, [`Image::decode_png_with`](crate::Image::decode_png_with) |
 //! | [`MAX_TEXTURE_SIDE`] | 16384 | a [`Texture`](crate::Texture) side | [`Texture::new`](crate::Texture::new) |
+//! | [`MAX_CUBE_SIDE`](crate::cubemap::MAX_CUBE_SIDE) | 4096 | a [`CubeTexture`](crate::cubemap::CubeTexture) face side | [`CubeTexture::new`](crate::cubemap::CubeTexture::new) |
 //! | [`MAX_VIEWPORT_SIDE`] | 16384 | a camera viewport (render target) side | [`Scene::validate`](crate::Scene::validate) |
 //! | [`MAX_DECODE_PIXELS`] | 2²⁶ = 67 108 864 (8192 × 8192) | pixels of a decoded PNG, by default | [`DecodeLimits::max_pixels`] |
 //! | [`MAX_DECODER_BYTES`] | 64 MiB | the PNG decoder's own working memory (chunks, zlib state), by default | [`DecodeLimits::max_decoder_bytes`] |

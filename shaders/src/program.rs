@@ -152,6 +152,9 @@ pub trait Program: Send + Sync + 'static {
     const NAME: &'static str;
     /// The names of the program's textures, in binding order.
     const TEXTURES: &'static [&'static str];
+    /// What each texture slot samples; slots past the list are 2D (the
+    /// default, empty, suits programs of 2D textures only).
+    const TEXTURE_KINDS: &'static [crate::cubemap::TextureKind] = &[];
     /// The name of the WGSL function translated from the vertex stage.
     const VERTEX_FN: &'static str;
     /// The name of the WGSL function translated from the fragment stage.
@@ -206,6 +209,10 @@ pub trait DynProgram: Send + Sync + 'static {
     fn wgsl(&self) -> String;
     /// How many textures the program binds.
     fn texture_count(&self) -> usize;
+    /// [`Program::TEXTURE_KINDS`].
+    fn texture_kinds(&self) -> &'static [crate::cubemap::TextureKind] {
+        &[]
+    }
     /// The size of the program's uniform block in bytes (0 for none).
     fn params_size(&self) -> usize;
     /// Runs the vertex stage on every vertex, appending to `out`. `params`
@@ -297,6 +304,9 @@ impl<P: Program> DynProgram for Erased<P> {
     fn texture_count(&self) -> usize {
         P::TEXTURES.len()
     }
+    fn texture_kinds(&self) -> &'static [crate::cubemap::TextureKind] {
+        P::TEXTURE_KINDS
+    }
     fn params_size(&self) -> usize {
         size_of::<P::Params>()
     }
@@ -324,7 +334,9 @@ impl<P: Program> DynProgram for Erased<P> {
         varyings: &[VaryingBlock],
         out: &mut [Color<LinearRgba>],
     ) {
-        if textures.len() < P::TEXTURES.len() {
+        if textures.len() < P::TEXTURES.len()
+            || !crate::cubemap::kinds_match(P::TEXTURE_KINDS, textures)
+        {
             // `Scene::validate` refuses such a material before any backend
             // runs; never index out of bounds here.
             out.fill(Color::<LinearRgba>::TRANSPARENT);
@@ -350,7 +362,10 @@ impl<P: Program> DynProgram for Erased<P> {
         quads: &[QuadNeighbours<VaryingBlock>],
         out: &mut [Color<LinearRgba>],
     ) {
-        if textures.len() < P::TEXTURES.len() || quads.len() != inputs.len() {
+        if textures.len() < P::TEXTURES.len()
+            || quads.len() != inputs.len()
+            || !crate::cubemap::kinds_match(P::TEXTURE_KINDS, textures)
+        {
             self.shade_fragments(frame, instance, params, textures, inputs, varyings, out);
             return;
         }
@@ -426,9 +441,13 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         );
     }
     for (i, name) in P::TEXTURES.iter().enumerate() {
+        let ty = match crate::cubemap::slot_kind(P::TEXTURE_KINDS, i) {
+            crate::cubemap::TextureKind::D2 => "texture_2d<f32>",
+            crate::cubemap::TextureKind::Cube => "texture_cube<f32>",
+        };
         let _ = writeln!(
             s,
-            "@group(2) @binding({}) var {name}: texture_2d<f32>;\n\
+            "@group(2) @binding({}) var {name}: {ty};\n\
              @group(2) @binding({}) var {name}_sampler: sampler;",
             2 * i,
             2 * i + 1

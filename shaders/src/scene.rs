@@ -347,6 +347,8 @@ pub struct Material {
     pub textures: Vec<Arc<Texture>>,
     /// Blending with what is already drawn.
     pub blend: Blend,
+    /// Drawn behind everything (see [`behind_everything`](Material::behind_everything)).
+    background: bool,
 }
 
 impl std::fmt::Debug for Material {
@@ -376,6 +378,7 @@ impl Material {
             shininess: 32.0,
             textures: Vec::new(),
             blend: Blend::Replace,
+            background: false,
         }
     }
     /// A textured material.
@@ -395,6 +398,7 @@ impl Material {
             shininess: 32.0,
             textures: Vec::new(),
             blend: Blend::Replace,
+            background: false,
         }
     }
     /// The built-in model, if this material uses one.
@@ -429,10 +433,23 @@ impl Material {
         crate::RasterState {
             cull: crate::CullMode::Back,
             front_face: crate::FrontFace::Ccw,
-            depth_compare: crate::DepthCompare::Less,
-            depth_write: self.blend.writes_depth(),
+            depth_compare: if self.background {
+                crate::DepthCompare::LessEqual
+            } else {
+                crate::DepthCompare::Less
+            },
+            depth_write: self.blend.writes_depth() && !self.background,
             blend: self.blend,
         }
+    }
+    /// The same material drawn behind everything, as a sky is: depth test
+    /// `LessEqual` and no depth write, so a program that puts its fragments
+    /// on the far plane (clip `z = w`, depth 1) covers only pixels nothing
+    /// opaque has been drawn to, whatever its place among the instances
+    /// (draw it before blended instances, which write no depth).
+    pub fn behind_everything(mut self) -> Self {
+        self.background = true;
+        self
     }
     /// The same material with another blend mode.
     pub fn with_blend(mut self, blend: Blend) -> Self {
@@ -558,6 +575,18 @@ impl Scene {
                     program: inst.material.program.name(),
                     expected,
                     got,
+                });
+            }
+            let kinds = program.texture_kinds();
+            if let Some(slot) = (0..got).find(|&k| {
+                let cube = crate::cubemap::slot_kind(kinds, k) == crate::cubemap::TextureKind::Cube;
+                inst.material.textures[k].cube().is_some() != cube
+            }) {
+                return Err(SceneError::TextureKind {
+                    instance: i,
+                    program: program.name(),
+                    slot,
+                    expected: crate::cubemap::slot_kind(kinds, slot),
                 });
             }
         }

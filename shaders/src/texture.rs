@@ -43,7 +43,7 @@ pub enum AddressMode {
 pub struct TextureId(u64);
 
 impl TextureId {
-    fn next() -> Self {
+    pub(crate) fn next() -> Self {
         Self(crate::id::next_id())
     }
 }
@@ -73,6 +73,8 @@ pub struct Texture {
     linear: Vec<glam::Vec4>,
     /// Levels 1.. of the mip chain.
     mips: Vec<MipLevel>,
+    /// The cube map, for a texture made by [`Texture::from_cube`].
+    cube: Option<std::sync::Arc<crate::cubemap::CubeTexture>>,
     filter: FilterMode,
     address: AddressMode,
 }
@@ -84,6 +86,7 @@ impl Clone for Texture {
             image: self.image.clone(),
             linear: self.linear.clone(),
             mips: self.mips.clone(),
+            cube: self.cube.clone(),
             filter: self.filter,
             address: self.address,
         }
@@ -113,9 +116,35 @@ impl Texture {
             image,
             linear,
             mips,
+            cube: None,
             filter,
             address,
         })
+    }
+
+    /// A material texture holding the cube map `cube`, for program slots
+    /// that sample a cube (`&CubeTexture` parameters). Seen as a 2D texture
+    /// ([`image`](Texture::image), [`sample`](Texture::sample)) it is its
+    /// +X face, bilinear, with no mip chain (that face's copy costs 20
+    /// bytes a texel); cube sampling is always bilinear and seamless.
+    pub fn from_cube(cube: crate::cubemap::CubeTexture) -> Result<Self, ImageError> {
+        let face = cube.face(crate::cubemap::CubeFace::PosX).clone();
+        let (w, h) = (face.width(), face.height());
+        let mut linear = try_with_capacity(w as usize * h as usize, w, h)?;
+        linear.extend(face.pixels().iter().map(|p| p.to_linear().to_glam()));
+        Ok(Self {
+            id: TextureId::next(),
+            image: face,
+            linear,
+            mips: Vec::new(),
+            cube: Some(std::sync::Arc::new(cube)),
+            filter: FilterMode::Bilinear,
+            address: AddressMode::ClampToEdge,
+        })
+    }
+    /// The cube map of a texture made by [`from_cube`](Texture::from_cube).
+    pub fn cube(&self) -> Option<&crate::cubemap::CubeTexture> {
+        self.cube.as_deref()
     }
 
     /// Identity of the texture's contents.

@@ -99,8 +99,17 @@
 //!   binding 1), and `name: &Texture` for each texture, in the order of the
 //!   material's [`textures`](crate::Material::textures) (group 2, texture
 //!   and sampler; sampled with `name.sample(uv)`, in fragment stages only).
+//!   A cube map is `name: &CubeTexture` (`texture_cube<f32>` in WGSL,
+//!   sampled with `name.sample(direction)`; the material's texture comes
+//!   from [`Texture::from_cube`](crate::Texture::from_cube)).
 //!   Helper functions take the same bindings and pass them on by name; in
 //!   WGSL they are module-scope variables.
+//! - Under [`FilterMode::Trilinear`](crate::FilterMode::Trilinear),
+//!   `sample` takes its level of detail from the screen-space derivatives
+//!   of its coordinates on both backends, as `textureSample` does: the CPU
+//!   backend records the coordinates over each 2 × 2 quad (see
+//!   [`derivatives`](crate::derivatives) for how, and its two documented
+//!   differences).
 //! - Varyings are declared with [`varyings!`](crate::varyings): points,
 //!   vectors, normals, linear colours and `f32`, at most
 //!   [`MAX_VARYING_FLOATS`](crate::program::MAX_VARYING_FLOATS) lanes,

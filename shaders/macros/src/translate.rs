@@ -895,7 +895,10 @@ fn method(
         && b.texture
     {
         if m.args.len() != 1 {
-            return err(m, "`.sample(uv)` takes the texture coordinates");
+            return err(
+                m,
+                "`.sample(uv)` takes the texture coordinates (a direction for a cube map)",
+            );
         }
         let uv = expr(cx, &m.args[0], pre, indent)?;
         let t = &b.name;

@@ -10,6 +10,7 @@
 //! | [`textured`] | Lambert with `albedo = texture(uv) · base · vertex_colour` |
 //! | [`normals`] | `n · 0.5 + 0.5` |
 //! | [`depth`] | fragment depth in [0, 1] as grey |
+//! | [`reflective`] | Blinn–Phong `+ specular · strength · environment(reflect(view, n))` (a cube map) |
 //!
 //! with `albedo = base · vertex_colour`, `n` the normalized interpolated
 //! world normal, `radiance = colour · intensity` (divided by `1 + d²` for a
@@ -22,6 +23,7 @@ pub mod lambert;
 pub mod lighting;
 pub mod line;
 pub mod normals;
+pub mod reflective;
 pub mod sprite;
 pub mod surface;
 pub mod text;
