@@ -247,20 +247,21 @@ impl Texture {
         let (texels, w, h) = self.level_texels(level);
         let x = uv.x() * w as f32;
         let y = uv.y() * h as f32;
-        let texel = |i: i64, j: i64| {
-            let (i, j) = match self.address {
-                AddressMode::Repeat => (i.rem_euclid(w), j.rem_euclid(h)),
-                AddressMode::ClampToEdge => (i.clamp(0, w - 1), j.clamp(0, h - 1)),
-            };
-            texels[(j * w + i) as usize]
+        // Each coordinate is wrapped once (a division under `Repeat`), not
+        // once per texel that uses it.
+        let wrap = |i: i64, n: i64| match self.address {
+            AddressMode::Repeat => i.rem_euclid(n),
+            AddressMode::ClampToEdge => i.clamp(0, n - 1),
         };
+        let texel = |i: i64, j: i64| texels[(j * w + i) as usize];
         match self.filter {
-            FilterMode::Nearest => texel(split(snap(x)).0, split(snap(y)).0),
+            FilterMode::Nearest => texel(wrap(split(snap(x)).0, w), wrap(split(snap(y)).0, h)),
             FilterMode::Bilinear | FilterMode::Trilinear => {
                 let ((i, fx), (j, fy)) = (split(x - 0.5), split(y - 0.5));
-                let (i1, j1) = (i.saturating_add(1), j.saturating_add(1));
-                let top = texel(i, j).lerp(texel(i1, j), fx);
-                let bottom = texel(i, j1).lerp(texel(i1, j1), fx);
+                let (i0, i1) = (wrap(i, w), wrap(i.saturating_add(1), w));
+                let (j0, j1) = (wrap(j, h), wrap(j.saturating_add(1), h));
+                let top = texel(i0, j0).lerp(texel(i1, j0), fx);
+                let bottom = texel(i0, j1).lerp(texel(i1, j1), fx);
                 top.lerp(bottom, fy)
             }
         }
