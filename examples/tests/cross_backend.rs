@@ -463,3 +463,61 @@ fn sky_reflections() {
     let scene = examples::texture_scenes::sky_reflections(WIDTH, HEIGHT).expect("scene builds");
     check_scene("sky_reflections", &scene, 0.5);
 }
+
+/// A user material whose texture coordinates are a non-linear expression
+/// of the varyings (a swirl), sampling a non-power-of-two trilinear
+/// texture (60 × 36: odd level sizes down to 1 × 1): the level of detail
+/// follows the derivatives of the expression on both backends.
+mod swirl {
+    use shaders::{Texture, Uv, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba, Point2};
+
+    shaders::shader! {
+        use shaders::shader_ops::prelude::*;
+        use shaders::InstanceUniforms;
+
+        shaders::varyings! {
+            /// Texture coordinates.
+            pub struct SwirlVaryings {
+                pub uv: Point2<Uv>,
+            }
+        }
+
+        #[vertex]
+        pub fn vertex(instance: &InstanceUniforms, v: Vertex) -> (ClipPoint, SwirlVaryings) {
+            (instance.model_to_clip.project(v.position), SwirlVaryings { uv: v.uv })
+        }
+
+        #[fragment]
+        pub fn fragment(pattern: &Texture, v: SwirlVaryings) -> Color<LinearRgba> {
+            let u = v.uv.x();
+            let w = v.uv.y();
+            pattern.sample(Point2::new(u * 1.5 + (w * 0.35).sin() * 2.0, w * 0.8 + (u * 0.2).cos()))
+        }
+    }
+}
+
+#[test]
+fn trilinear_of_an_expression_on_an_npot_texture() {
+    use examples::texture_scenes::grazing_checker;
+    use shaders::{AddressMode, FilterMode, Image, Material, Texture};
+    use std::sync::Arc;
+    use typed_math::{Color, Srgba8};
+    let mut scene = grazing_checker(WIDTH, HEIGHT, FilterMode::Trilinear).expect("scene builds");
+    let pixels = (0..60 * 36)
+        .map(|i| {
+            let (x, y) = (i % 60, i / 60);
+            if (x / 6 + y / 6) % 2 == 0 {
+                Color::<Srgba8>::new(250, 200, 40, 255)
+            } else {
+                Color::<Srgba8>::new(30, 20, 90, 255)
+            }
+        })
+        .collect();
+    let image = Image::from_pixels(60, 36, pixels).expect("60 × 36");
+    let texture = Texture::new(image, FilterMode::Trilinear, AddressMode::Repeat).expect("texture");
+    assert_eq!(texture.level_count(), 6);
+    scene.instances[0].material =
+        Material::custom::<swirl::Shader>(shaders::NoParams).with_texture(Arc::new(texture));
+    check_scene("trilinear_swirl", &scene, 0.3);
+}
