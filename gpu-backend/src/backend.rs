@@ -7,7 +7,7 @@ use crate::context::GpuContext;
 use crate::error::GpuError;
 use crate::multisample::Multisample;
 use crate::offscreen::Offscreen;
-use crate::pipelines::{COLOR_FORMAT, Pipelines};
+use crate::pipelines::{COLOR_FORMAT, Pipelines, Specialization};
 use crate::resources::Resources;
 use crate::shadow_pass::ShadowPass;
 
@@ -226,6 +226,7 @@ impl GpuBackend {
                     m.raster_state(),
                     format,
                     samples,
+                    Specialization::of(&frame),
                 )?;
                 resources.mesh(&ctx.device, &inst.mesh);
                 let textures = (program.texture_count() > 0).then(|| {

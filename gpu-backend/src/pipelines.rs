@@ -31,13 +31,55 @@ pub(crate) struct Pipelines {
     /// The group 2 and pipeline layouts of programs with cube maps, by
     /// texture count and cube-slot mask, made when first needed.
     cube_layouts: HashMap<(usize, u32), (wgpu::BindGroupLayout, wgpu::PipelineLayout)>,
-    modules: HashMap<TypeId, wgpu::ShaderModule>,
+    /// Each program's module, and whether it declares the specialization
+    /// constants (every `shader!` program does; a hand-written
+    /// [`Program::wgsl`](shaders::Program::wgsl) may not).
+    modules: HashMap<TypeId, (wgpu::ShaderModule, bool)>,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
 
 /// What a pipeline is created for: the program, its fixed-function state,
-/// the colour target format and the samples per pixel.
-pub(crate) type PipelineKey = (TypeId, RasterState, wgpu::TextureFormat, u32);
+/// the colour target format, the samples per pixel and the scene counts it
+/// is specialized on.
+pub(crate) type PipelineKey = (
+    TypeId,
+    RasterState,
+    wgpu::TextureFormat,
+    u32,
+    Specialization,
+);
+
+/// The scene counts a pipeline is compiled for, as pipeline-overridable
+/// constants (`SPEC_LIGHT_COUNT`, `SPEC_SHADOW_COUNT`): the shaders bound
+/// their light loop and shadow lookups by them
+/// ([`shader_ops::scene_light_count`](shaders::shader_ops::scene_light_count)),
+/// so the driver compiles a loop of the scene's length and, without
+/// shadows, no shadow lookup. Measured on lavapipe (peers bench, sphere
+/// 2k, 640×480): the general Lambert took 3.6× the time of the same
+/// shading without the light loop and shadow lookup.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct Specialization {
+    /// Lights in the frame (at most `MAX_LIGHTS`).
+    pub light_count: u32,
+    /// Shadow maps in the frame (at most `MAX_SHADOW_MAPS`).
+    pub shadow_count: u32,
+}
+
+impl Specialization {
+    /// The counts of `frame`, clamped as the shaders clamp them.
+    pub fn of(frame: &FrameUniforms) -> Self {
+        Self {
+            light_count: shaders::shader_ops::scene_light_count(frame),
+            shadow_count: shaders::shader_ops::scene_shadow_count(frame),
+        }
+    }
+    fn constants(self) -> [(&'static str, f64); 2] {
+        [
+            ("SPEC_LIGHT_COUNT", f64::from(self.light_count)),
+            ("SPEC_SHADOW_COUNT", f64::from(self.shadow_count)),
+        ]
+    }
+}
 
 fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
@@ -271,8 +313,9 @@ impl Pipelines {
         state: RasterState,
         format: wgpu::TextureFormat,
         samples: u32,
+        spec: Specialization,
     ) -> Result<PipelineKey, GpuError> {
-        let key = (program.program_id(), state, format, samples);
+        let key = (program.program_id(), state, format, samples, spec);
         if self.pipelines.contains_key(&key) {
             return Ok(key);
         }
@@ -281,21 +324,26 @@ impl Pipelines {
             program: program.name(),
             message: format!("{what}: {e}"),
         };
-        let module = match self.modules.entry(key.0) {
+        let (module, specializable) = match self.modules.entry(key.0) {
             Entry::Occupied(e) => e.into_mut(),
             Entry::Vacant(slot) => {
+                let wgsl = program.wgsl();
+                let specializable = wgsl.contains("override SPEC_LIGHT_COUNT")
+                    && wgsl.contains("override SPEC_SHADOW_COUNT");
                 let (module, error) = caught(device, || {
                     device.create_shader_module(wgpu::ShaderModuleDescriptor {
                         label: Some(program.name()),
-                        source: wgpu::ShaderSource::Wgsl(program.wgsl().into()),
+                        source: wgpu::ShaderSource::Wgsl(wgsl.into()),
                     })
                 });
                 if let Some(e) = error {
                     return Err(shader_error("its WGSL module is invalid", e));
                 }
-                slot.insert(module)
+                slot.insert((module, specializable))
             }
         };
+        let constants = spec.constants();
+        let constants: &[(&str, f64)] = if *specializable { &constants } else { &[] };
         let (count, cubes) = (program.texture_count(), cube_mask(program));
         if cubes != 0 && !self.cube_layouts.contains_key(&(count, cubes)) {
             let group =
@@ -320,7 +368,7 @@ impl Pipelines {
             create_pipeline(
                 device,
                 program.name(),
-                module,
+                (module, constants),
                 layout,
                 state,
                 (format, samples),
@@ -381,7 +429,7 @@ fn caught<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Option<wgpu::E
 fn create_pipeline(
     device: &wgpu::Device,
     label: &str,
-    module: &wgpu::ShaderModule,
+    (module, constants): (&wgpu::ShaderModule, &[(&str, f64)]),
     layout: &wgpu::PipelineLayout,
     state: RasterState,
     (format, samples): (wgpu::TextureFormat, u32),
@@ -400,7 +448,10 @@ fn create_pipeline(
         vertex: wgpu::VertexState {
             module,
             entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                ..Default::default()
+            },
             buffers: &[Some(wgpu::VertexBufferLayout {
                 array_stride: Vertex::stride(),
                 step_mode: wgpu::VertexStepMode::Vertex,
@@ -434,7 +485,10 @@ fn create_pipeline(
         fragment: Some(wgpu::FragmentState {
             module,
             entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                ..Default::default()
+            },
             targets: &[Some(wgpu::ColorTargetState {
                 format,
                 blend: blend_state(state.blend),

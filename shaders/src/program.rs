@@ -499,6 +499,14 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         s,
         "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
     );
+    // The scene counts pipelines are specialized on (`shader_ops::
+    // scene_light_count`, `scene_shadow_count`); the defaults are the
+    // maxima, so a module used without constants is general.
+    let _ = writeln!(
+        s,
+        "override SPEC_LIGHT_COUNT: u32 = {MAX_LIGHTS}u;\n\
+         override SPEC_SHADOW_COUNT: u32 = {MAX_SHADOW_MAPS}u;"
+    );
     s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");
     s.push_str(
         "@group(0) @binding(1) var shadow_maps: texture_depth_2d_array;\n\

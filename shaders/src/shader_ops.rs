@@ -218,8 +218,40 @@ impl<F> NormalToVec<F> for Normal3<F> {
     }
 }
 
-/// What shader modules import: the explicit matrix operations and
-/// component access.
+/// How many of the frame's lights to loop over: `frame.light_count`,
+/// at most [`MAX_LIGHTS`](crate::uniforms::MAX_LIGHTS).
+///
+/// The GPU backend compiles each pipeline for the light count of the
+/// scene it draws, and this call is where that count enters the shader:
+/// in WGSL it is `min(frame.light_count, SPEC_LIGHT_COUNT)`, with
+/// `SPEC_LIGHT_COUNT` a pipeline-overridable constant set to the scene's
+/// count, so the driver knows the trip count of the light loop. The value
+/// is the same on both backends.
+#[inline(always)]
+pub fn scene_light_count(frame: &crate::FrameUniforms) -> u32 {
+    frame.light_count.min(crate::uniforms::MAX_LIGHTS as u32)
+}
+
+/// How many shadow maps the frame has: `frame.shadow_count`, at most
+/// [`MAX_SHADOW_MAPS`](crate::shadow::MAX_SHADOW_MAPS).
+///
+/// As [`scene_light_count`]: in WGSL `min(frame.shadow_count,
+/// SPEC_SHADOW_COUNT)`, the constant set per pipeline to the scene's count,
+/// so that a scene without shadows compiles no shadow lookup at all (a
+/// software rasterizer such as lavapipe otherwise runs the lookup's
+/// texture sampling under a lane mask for every fragment).
+#[inline(always)]
+pub fn scene_shadow_count(frame: &crate::FrameUniforms) -> u32 {
+    frame
+        .shadow_count
+        .min(crate::shadow::MAX_SHADOW_MAPS as u32)
+}
+
+/// What shader modules import: the explicit matrix operations, component
+/// access and the scene counts the GPU specializes pipelines on.
 pub mod prelude {
-    pub use super::{Components, Components3, MatrixOps, NormalToVec, Projection};
+    pub use super::{
+        Components, Components3, MatrixOps, NormalToVec, Projection, scene_light_count,
+        scene_shadow_count,
+    };
 }

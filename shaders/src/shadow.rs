@@ -368,7 +368,7 @@ crate::shader! {
         // Indices clamped like WGSL's, so a bad index cannot panic on the CPU.
         let index = frame.lights[light.min(MAX_LIGHTS as u32 - 1) as usize].shadow;
         let mut visibility = 1.0;
-        if index < frame.shadow_count.min(MAX_SHADOW_MAPS as u32) {
+        if index < scene_shadow_count(frame) {
             let s = frame.shadows[index as usize];
             let cos = n.dot(to_light).clamp(0.01, 1.0);
             let tan = ((1.0 - cos * cos).max(0.0).sqrt() / cos).min(MAX_BIAS_SLOPE);

@@ -754,6 +754,25 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
                 let args = args(cx, call.args.iter(), pre, indent)?;
                 return Ok(format!("{name}({})", args.join(", ")));
             }
+            if let Some((field, constant)) = match last {
+                "scene_light_count" => Some(("light_count", "SPEC_LIGHT_COUNT")),
+                "scene_shadow_count" => Some(("shadow_count", "SPEC_SHADOW_COUNT")),
+                _ => None,
+            } {
+                // The scene counts the GPU backend specializes pipelines on
+                // (`shaders::shader_ops`): bounded by a pipeline constant.
+                let is_frame = |a: &Expr| {
+                    matches!(a, Expr::Path(p) if p.path.is_ident("frame"))
+                        || matches!(a, Expr::Reference(r) if matches!(&*r.expr, Expr::Path(p) if p.path.is_ident("frame")))
+                };
+                if call.args.len() != 1 || !call.args.iter().all(is_frame) {
+                    return err(
+                        call,
+                        &format!("`{last}` takes the frame binding: `{last}(frame)`"),
+                    );
+                }
+                return Ok(format!("min(frame.{field}, {constant})"));
+            }
             if last == "lerp" && segs.len() <= 2 {
                 // typed-math's lerp, a + (b - a) · t, in the same order.
                 if call.args.len() != 3 {

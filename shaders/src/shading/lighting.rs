@@ -99,7 +99,7 @@ crate::shader! {
             specular: Color::<LinearRgb>::BLACK,
         };
         let to_eye = safe_normalize(frame.camera_position - p);
-        let count = frame.light_count.min(MAX_LIGHTS as u32);
+        let count = scene_light_count(frame);
         for i in 0..count {
             let light = sample_light(frame, i, p);
             result = add_light(instance, result, light, n, to_eye, with_specular);
@@ -123,7 +123,7 @@ crate::shader! {
             specular: Color::<LinearRgb>::BLACK,
         };
         let to_eye = safe_normalize(frame.camera_position - p);
-        let count = frame.light_count.min(MAX_LIGHTS as u32);
+        let count = scene_light_count(frame);
         for i in 0..count {
             let mut light = sample_light(frame, i, p);
             if n.dot(light.to_light) > 0.0 {
