@@ -49,12 +49,13 @@ pub(crate) type PipelineKey = (
     Specialization,
 );
 
-/// The scene counts a pipeline is compiled for, as pipeline-overridable
-/// constants (`SPEC_LIGHT_COUNT`, `SPEC_SHADOW_COUNT`): the shaders bound
-/// their light loop and shadow lookups by them
+/// The scene values a pipeline is compiled for, as pipeline-overridable
+/// constants (`SPEC_LIGHT_COUNT`, `SPEC_SHADOW_COUNT`, `SPEC_LIGHT_KINDS`):
+/// the shaders bound their light loop and shadow lookups by them and guard
+/// each light kind's code with them
 /// ([`shader_ops::scene_light_count`](shaders::shader_ops::scene_light_count)),
-/// so the driver compiles a loop of the scene's length and, without
-/// shadows, no shadow lookup. Measured on lavapipe (peers bench, sphere
+/// so the driver compiles a loop of the scene's length, no shadow lookup
+/// without shadows and no code for absent light kinds. Measured on lavapipe (peers bench, sphere
 /// 2k, 640×480): the general Lambert took 3.6× the time of the same
 /// shading without the light loop and shadow lookup.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -63,6 +64,8 @@ pub(crate) struct Specialization {
     pub light_count: u32,
     /// Shadow maps in the frame (at most `MAX_SHADOW_MAPS`).
     pub shadow_count: u32,
+    /// The light kinds in use, as `FrameUniforms::light_kinds`.
+    pub light_kinds: u32,
 }
 
 impl Specialization {
@@ -71,12 +74,14 @@ impl Specialization {
         Self {
             light_count: shaders::shader_ops::scene_light_count(frame),
             shadow_count: shaders::shader_ops::scene_shadow_count(frame),
+            light_kinds: frame.light_kinds,
         }
     }
-    fn constants(self) -> [(&'static str, f64); 2] {
+    fn constants(self) -> [(&'static str, f64); 3] {
         [
             ("SPEC_LIGHT_COUNT", f64::from(self.light_count)),
             ("SPEC_SHADOW_COUNT", f64::from(self.shadow_count)),
+            ("SPEC_LIGHT_KINDS", f64::from(self.light_kinds)),
         ]
     }
 }
@@ -328,8 +333,9 @@ impl Pipelines {
             Entry::Occupied(e) => e.into_mut(),
             Entry::Vacant(slot) => {
                 let wgsl = program.wgsl();
-                let specializable = wgsl.contains("override SPEC_LIGHT_COUNT")
-                    && wgsl.contains("override SPEC_SHADOW_COUNT");
+                let specializable = ["SPEC_LIGHT_COUNT", "SPEC_SHADOW_COUNT", "SPEC_LIGHT_KINDS"]
+                    .iter()
+                    .all(|c| wgsl.contains(&format!("override {c}")));
                 let (module, error) = caught(device, || {
                     device.create_shader_module(wgpu::ShaderModuleDescriptor {
                         label: Some(program.name()),

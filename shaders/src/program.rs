@@ -499,13 +499,16 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         s,
         "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
     );
-    // The scene counts pipelines are specialized on (`shader_ops::
-    // scene_light_count`, `scene_shadow_count`); the defaults are the
-    // maxima, so a module used without constants is general.
+    // The scene values pipelines are specialized on (`shader_ops::
+    // scene_light_count`, `scene_shadow_count`, `scene_has_light_kind`);
+    // the defaults are the maxima, so a module used without constants is
+    // general.
     let _ = writeln!(
         s,
         "override SPEC_LIGHT_COUNT: u32 = {MAX_LIGHTS}u;\n\
-         override SPEC_SHADOW_COUNT: u32 = {MAX_SHADOW_MAPS}u;"
+         override SPEC_SHADOW_COUNT: u32 = {MAX_SHADOW_MAPS}u;\n\
+         override SPEC_LIGHT_KINDS: u32 = {}u;",
+        u32::MAX
     );
     s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");
     s.push_str(

@@ -736,7 +736,9 @@ impl Scene {
             lights,
             exposure_scale: crate::tone::exposure_scale(self.exposure)?,
             tone_mapping: self.tone_mapping.code(),
-            _pad_tone0: 0.0,
+            light_kinds: lights[..self.lights.len().min(MAX_LIGHTS)]
+                .iter()
+                .fold(0, |kinds, l| kinds | 1u32.checked_shl(l.kind).unwrap_or(0)),
             _pad_tone1: 0.0,
             shadow_count,
             _pad_shadow0: 0.0,

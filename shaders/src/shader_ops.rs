@@ -247,11 +247,23 @@ pub fn scene_shadow_count(frame: &crate::FrameUniforms) -> u32 {
         .min(crate::shadow::MAX_SHADOW_MAPS as u32)
 }
 
+/// Whether a light of `kind` (a `LIGHT_*` code) is in use in the frame.
+///
+/// Guard the code of one light kind with it (`scene_has_light_kind(frame,
+/// LIGHT_SPOT) && light.kind == LIGHT_SPOT`): the result is the same, and
+/// the GPU backend, which compiles each pipeline for the kinds the scene
+/// has (`SPEC_LIGHT_KINDS`, a pipeline-overridable constant), then
+/// compiles no code for the kinds it lacks.
+#[inline(always)]
+pub fn scene_has_light_kind(frame: &crate::FrameUniforms, kind: u32) -> bool {
+    frame.light_kinds.checked_shr(kind).unwrap_or(0) & 1 != 0
+}
+
 /// What shader modules import: the explicit matrix operations, component
-/// access and the scene counts the GPU specializes pipelines on.
+/// access and the scene values the GPU specializes pipelines on.
 pub mod prelude {
     pub use super::{
-        Components, Components3, MatrixOps, NormalToVec, Projection, scene_light_count,
-        scene_shadow_count,
+        Components, Components3, MatrixOps, NormalToVec, Projection, scene_has_light_kind,
+        scene_light_count, scene_shadow_count,
     };
 }

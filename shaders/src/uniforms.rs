@@ -80,8 +80,13 @@ crate::wgsl_struct! {
         pub exposure_scale: f32,
         /// The tone curve, a `TONE_*` code of [`crate::tone`].
         pub tone_mapping: u32,
-        /// Explicit padding to WGSL's 16-byte struct size.
-        pub _pad_tone0: f32,
+        /// Bit `k` is set when one of the first `light_count` lights has
+        /// kind `k` (`1 << LIGHT_*`): what
+        /// [`scene_has_light_kind`](crate::shader_ops::scene_has_light_kind)
+        /// reads. [`Scene::frame_uniforms`](crate::Scene::frame_uniforms)
+        /// fills it; uniforms built by hand must too, or the lights of a
+        /// missing kind go dark.
+        pub light_kinds: u32,
         /// Explicit padding to WGSL's 16-byte struct size.
         pub _pad_tone1: f32,
         /// How many entries of `shadows` are in use.

@@ -57,7 +57,7 @@ fn frame(camera: Point3<World>, ambient: f32, lights: &[LightUniform]) -> FrameU
         lights: slots,
         exposure_scale: 1.0,
         tone_mapping: shaders::tone::TONE_NONE,
-        _pad_tone0: 0.0,
+        light_kinds: lights.iter().fold(0, |kinds, l| kinds | 1 << l.kind),
         _pad_tone1: 0.0,
         shadow_count: 0,
         _pad_shadow0: 0.0,

@@ -773,6 +773,24 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
                 }
                 return Ok(format!("min(frame.{field}, {constant})"));
             }
+            if last == "scene_has_light_kind" {
+                let is_frame = |a: &Expr| {
+                    matches!(a, Expr::Path(p) if p.path.is_ident("frame"))
+                        || matches!(a, Expr::Reference(r) if matches!(&*r.expr, Expr::Path(p) if p.path.is_ident("frame")))
+                };
+                if call.args.len() != 2 || !is_frame(&call.args[0]) {
+                    return err(
+                        call,
+                        "`scene_has_light_kind` takes the frame binding and a kind: `scene_has_light_kind(frame, LIGHT_SPOT)`",
+                    );
+                }
+                let kind = expr(cx, &call.args[1], pre, indent)?;
+                // WGSL's shift takes the amount modulo 32; Rust's
+                // `checked_shr` gives 0 past 31: the same for kinds < 32.
+                return Ok(format!(
+                    "((((frame.light_kinds & SPEC_LIGHT_KINDS) >> ({kind})) & 1u) != 0u)"
+                ));
+            }
             if last == "lerp" && segs.len() <= 2 {
                 // typed-math's lerp, a + (b - a) · t, in the same order.
                 if call.args.len() != 3 {

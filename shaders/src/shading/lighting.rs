@@ -49,12 +49,16 @@ crate::shader! {
         let light = frame.lights[i.min(MAX_LIGHTS as u32 - 1) as usize];
         let mut radiance = light.color * light.intensity;
         let mut l = light.to_light;
-        if light.kind == LIGHT_POINT || light.kind == LIGHT_SPOT {
+        // Each kind's code guarded by whether the scene has that kind: the
+        // same result, and no code on the GPU for absent kinds.
+        let point = scene_has_light_kind(frame, LIGHT_POINT) && light.kind == LIGHT_POINT;
+        let spot = scene_has_light_kind(frame, LIGHT_SPOT) && light.kind == LIGHT_SPOT;
+        if point || spot {
             let d = light.position - p;
             l = safe_normalize(d);
             radiance /= 1.0 + d.dot(d);
         }
-        if light.kind == LIGHT_SPOT {
+        if spot {
             let cos = l.dot(light.to_light);
             let width = (light.spot_cos_inner - light.spot_cos_outer).max(0.0001);
             radiance *= ((cos - light.spot_cos_outer) / width).clamp(0.0, 1.0);
