@@ -414,7 +414,10 @@ pub fn car(w: u32, h: u32) -> Result<Scene, RenderError> {
 }
 
 /// The showcase: the bunny and a set of generated meshes with every
-/// material, three lights and a texture.
+/// material, three lights and a texture, and everything the renderers do
+/// for image quality: 4× multisampling, the sun's shadows, a mipmapped
+/// (trilinear) floor, a sky with a chrome ball reflecting it, and ACES
+/// tone mapping.
 pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
     let bunny = Arc::new(bunny()?);
     let floor = generate::plane(12.0, 12.0, 1, 1).map_err(mesh_err)?;
@@ -432,10 +435,17 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
     )?;
     let texture = Arc::new(Texture::new(
         checker,
-        FilterMode::Bilinear,
+        FilterMode::Trilinear,
         AddressMode::Repeat,
     )?);
+    let sky = Arc::new(Texture::from_cube(shaders::sky::gradient(
+        64,
+        linear_rgb(0.04, 0.1, 0.32),
+        linear_rgb(0.3, 0.38, 0.5),
+        linear_rgb(0.04, 0.04, 0.05),
+    )?)?);
     let sphere = Arc::new(generate::uv_sphere(0.6, 64, 32).map_err(mesh_err)?);
+    let ball = Arc::new(generate::uv_sphere(0.35, 48, 24).map_err(mesh_err)?);
     let torus = Arc::new(generate::torus(0.5, 0.18, 64, 24).map_err(mesh_err)?);
     let ico = Arc::new(generate::icosphere(0.5, 1).map_err(mesh_err)?);
     let cone = Arc::new(generate::cone(0.45, 1.0, 48).map_err(mesh_err)?);
@@ -448,17 +458,25 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
     )?);
     scene.ambient = linear_rgb(0.04, 0.045, 0.06);
     scene.clear_color = linear_rgba(0.015, 0.02, 0.035, 1.0);
+    scene.samples = 4;
+    scene.tone_mapping = shaders::ToneMapping::AcesFitted;
+    scene.exposure = -0.4;
+    scene.shadows.map_size = 2048;
     scene
-        .add_light(sun())
+        .add_shadowed_light(Light::Directional {
+            direction: Dir3::new(Vec3::new(-0.5, -1.0, -0.35)).expect("non-zero"),
+            color: linear_rgb(1.0, 0.93, 0.82),
+            intensity: 2.6,
+        })
         .add_light(Light::Point {
             position: Point3::new(-2.5, 2.0, 2.0),
             color: linear_rgb(1.0, 0.55, 0.3),
-            intensity: 6.0,
+            intensity: 2.5,
         })
         .add_light(Light::Point {
             position: Point3::new(2.5, 1.5, 1.0),
             color: linear_rgb(0.3, 0.5, 1.0),
-            intensity: 5.0,
+            intensity: 2.0,
         });
 
     scene.add(place(&floor, Mat4::IDENTITY, Material::textured(texture)));
@@ -486,6 +504,13 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
         Mat4::translate(Vec3::new(-1.1, 0.5, 1.6)),
         Material::new(Shading::Normals, linear_rgba(1.0, 1.0, 1.0, 1.0)),
     ));
+    let mut chrome = Material::reflective(linear_rgba(0.08, 0.08, 0.1, 1.0), sky.clone(), 0.85);
+    chrome.specular = linear_rgb(0.9, 0.9, 0.9);
+    scene.add(place(
+        &ball,
+        Mat4::translate(Vec3::new(-2.9, 0.35, 1.5)),
+        chrome,
+    ));
     scene.add(place(
         &cone,
         Mat4::translate(Vec3::new(1.2, 0.5, 1.7)),
@@ -498,5 +523,6 @@ pub fn showcase(w: u32, h: u32) -> Result<Scene, RenderError> {
         glass,
         Material::new(Shading::Unlit, linear_rgba(0.3, 0.6, 1.0, 0.3)).with_blend(Blend::AlphaOver),
     ));
+    scene.add(shaders::sky::skybox(sky).map_err(mesh_err)?);
     Ok(scene)
 }

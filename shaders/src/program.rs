@@ -314,13 +314,23 @@ pub trait DynProgram: Send + Sync + 'static {
         instance: &InstanceUniforms,
         params: &[u8],
         textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
         inputs: &[FragmentInput],
         varyings: &[VaryingBlock],
         quads: &[QuadNeighbours<VaryingBlock>],
         out: &mut [Color<LinearRgba>],
     ) {
         let _ = quads;
-        self.shade_fragments(frame, instance, params, textures, inputs, varyings, out);
+        self.shade_fragments_with_shadows(
+            frame,
+            instance,
+            params,
+            textures,
+            shadow_maps,
+            inputs,
+            varyings,
+            out,
+        );
     }
 }
 
@@ -331,6 +341,17 @@ impl<P: Program> Erased<P> {
     /// The erased program, shared.
     pub fn shared() -> Arc<dyn DynProgram> {
         Arc::new(Erased::<P>(core::marker::PhantomData))
+    }
+}
+
+/// Exposure and tone curve over a shaded batch, as the WGSL `fs_main`
+/// applies them to every fragment (skipped when both are the identity,
+/// so untoned scenes keep their bits).
+fn tone_map_batch(frame: &FrameUniforms, out: &mut [Color<LinearRgba>]) {
+    if frame.tone_mapping != crate::tone::TONE_NONE || frame.exposure_scale != 1.0 {
+        for o in out.iter_mut() {
+            *o = crate::tone::tone_map(frame, *o);
+        }
     }
 }
 
@@ -405,12 +426,7 @@ impl<P: Program> DynProgram for Erased<P> {
                 input,
             );
         }
-        // Exposure and tone curve, as the WGSL `fs_main` applies them.
-        if frame.tone_mapping != crate::tone::TONE_NONE || frame.exposure_scale != 1.0 {
-            for o in out.iter_mut() {
-                *o = crate::tone::tone_map(frame, *o);
-            }
-        }
+        tone_map_batch(frame, out);
     }
     fn needs_quads(&self, textures: &[Arc<Texture>]) -> bool {
         !P::TEXTURES.is_empty() && textures.iter().any(|t| t.uses_mipmaps())
@@ -421,6 +437,7 @@ impl<P: Program> DynProgram for Erased<P> {
         instance: &InstanceUniforms,
         params: &[u8],
         textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
         inputs: &[FragmentInput],
         varyings: &[VaryingBlock],
         quads: &[QuadNeighbours<VaryingBlock>],
@@ -430,7 +447,16 @@ impl<P: Program> DynProgram for Erased<P> {
             || quads.len() != inputs.len()
             || !crate::cubemap::kinds_match(P::TEXTURE_KINDS, textures)
         {
-            self.shade_fragments(frame, instance, params, textures, inputs, varyings, out);
+            self.shade_fragments_with_shadows(
+                frame,
+                instance,
+                params,
+                textures,
+                shadow_maps,
+                inputs,
+                varyings,
+                out,
+            );
             return;
         }
         let params = read_params::<P>(params);
@@ -442,13 +468,25 @@ impl<P: Program> DynProgram for Erased<P> {
             if recorded != Some(key) {
                 record_quad(|lane| {
                     let v = P::Varyings::from_block(&quad.varyings[lane]);
-                    let _ = P::fragment(frame, instance, &params, textures, &v, &quad.inputs[lane]);
+                    let lane_input = &quad.inputs[lane];
+                    let _ = P::fragment_with_shadows(
+                        frame,
+                        instance,
+                        &params,
+                        textures,
+                        shadow_maps,
+                        &v,
+                        lane_input,
+                    );
                 });
                 recorded = Some(key);
             }
             let v = P::Varyings::from_block(v);
-            *o = replay(|| P::fragment(frame, instance, &params, textures, &v, input));
+            *o = replay(|| {
+                P::fragment_with_shadows(frame, instance, &params, textures, shadow_maps, &v, input)
+            });
         }
+        tone_map_batch(frame, out);
     }
 }
 

@@ -166,7 +166,15 @@ impl SoftBackend {
                     |batch, out| program.shade_vertices(&frame, uniforms, params, batch, out),
                     |inputs, varyings, quads, out| {
                         program.shade_fragments_quads(
-                            &frame, uniforms, params, textures, inputs, varyings, quads, out,
+                            &frame,
+                            uniforms,
+                            params,
+                            textures,
+                            shadow_maps,
+                            inputs,
+                            varyings,
+                            quads,
+                            out,
                         );
                         0
                     },

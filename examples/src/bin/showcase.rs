@@ -1,5 +1,5 @@
 //! Renders the showcase scene (the Stanford bunny, generated meshes, every
-//! shading model, three lights, a texture) to a PNG.
+//! shading model, three lights, a mipmapped texture, 4× MSAA, shadows, a sky, tone mapping) to a PNG.
 //!
 //! ```text
 //! cargo run --release -p examples --bin showcase                      # CPU: showcase-cpu.png
@@ -15,7 +15,7 @@ use clap::Parser;
 use examples::cli::{BackendChoice, Size};
 
 /// Renders the showcase scene (the Stanford bunny, generated meshes, every
-/// shading model, three lights, a texture) to a PNG.
+/// shading model, three lights, a mipmapped texture, 4× MSAA, shadows, a sky, tone mapping) to a PNG.
 #[derive(Parser)]
 #[command(version)]
 struct Args {
