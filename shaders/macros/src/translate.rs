@@ -761,24 +761,16 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
             } {
                 // The scene counts the GPU backend specializes pipelines on
                 // (`shaders::shader_ops`): bounded by a pipeline constant.
-                let is_frame = |a: &Expr| {
-                    matches!(a, Expr::Path(p) if p.path.is_ident("frame"))
-                        || matches!(a, Expr::Reference(r) if matches!(&*r.expr, Expr::Path(p) if p.path.is_ident("frame")))
-                };
-                if call.args.len() != 1 || !call.args.iter().all(is_frame) {
+                if call.args.len() != 1 || !call.args.iter().all(is_frame_binding) {
                     return err(
                         call,
-                        &format!("`{last}` takes the frame binding: `{last}(frame)`"),
+                        format!("`{last}` takes the frame binding: `{last}(frame)`"),
                     );
                 }
                 return Ok(format!("min(frame.{field}, {constant})"));
             }
             if last == "scene_has_light_kind" {
-                let is_frame = |a: &Expr| {
-                    matches!(a, Expr::Path(p) if p.path.is_ident("frame"))
-                        || matches!(a, Expr::Reference(r) if matches!(&*r.expr, Expr::Path(p) if p.path.is_ident("frame")))
-                };
-                if call.args.len() != 2 || !is_frame(&call.args[0]) {
+                if call.args.len() != 2 || !is_frame_binding(&call.args[0]) {
                     return err(
                         call,
                         "`scene_has_light_kind` takes the frame binding and a kind: `scene_has_light_kind(frame, LIGHT_SPOT)`",
@@ -1060,4 +1052,11 @@ pub fn value_param(pat: &Pat, ty: &syn::Type, cx: &mut FnContext) -> syn::Result
         cx.note_struct(s);
     }
     Ok(format!("{}: {}", ident(&name), w.text()))
+}
+
+/// Whether `a` names the frame binding (`frame` or `&frame`), the argument
+/// of the scene-value calls of `shader_ops` (`scene_light_count(frame)`).
+fn is_frame_binding(a: &Expr) -> bool {
+    let frame = |e: &Expr| matches!(e, Expr::Path(p) if p.path.is_ident("frame"));
+    frame(a) || matches!(a, Expr::Reference(r) if frame(&r.expr))
 }
