@@ -27,35 +27,50 @@ pub(crate) struct DepthPlane {
 }
 
 impl DepthPlane {
+    /// The plane alone (tests).
+    #[cfg(test)]
+    pub(crate) fn new(v: [[f32; 3]; 3], origin: f32) -> Self {
+        Self::with_reciprocal(v, origin, 1.0).0
+    }
+
     /// The plane through the screen positions `v` (x, y, depth) in
     /// lavapipe's vertex order, for a pixel grid offset by `origin`
-    /// (0.5: pixel centres, 0: pixel corners).
+    /// (0.5: pixel centres, 0: pixel corners), and `1 / other` from the same (SIMD) division:
+    /// setup needs both reciprocals, and a division's latency is most of
+    /// a small triangle's setup. Each lane is an IEEE division: the same
+    /// bits as two.
     #[inline(always)]
-    pub(crate) fn new(v: [[f32; 3]; 3], origin: f32) -> Self {
+    pub(crate) fn with_reciprocal(v: [[f32; 3]; 3], origin: f32, other: f32) -> (Self, f32) {
         let [[x0, y0, z0], [x1, y1, z1], [x2, y2, z2]] = v;
         let (x0c, y0c) = (x0 - origin, y0 - origin);
         let (dx01, dy01) = (x0 - x1, y0 - y1);
         let (dx20, dy20) = (x2 - x0, y2 - y0);
-        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        let r = glam::Vec4::ONE / glam::Vec4::new(dx01 * dy20 - dy01 * dx20, other, 1.0, 1.0);
+        let ooa = r.x;
         let (dx20, dy20, dx01, dy01) = (dx20 * ooa, dy20 * ooa, dx01 * ooa, dy01 * ooa);
         let (dz01, dz20) = (z0 - z1, z2 - z0);
         let dzdx = dz01 * dy20 - dz20 * dy01;
         let dzdy = dz20 * dx01 - dz01 * dx20;
         let a0 = z0 - (dzdx * x0c + dzdy * y0c);
-        Self {
+        let plane = Self {
             a0,
             dzdx,
             dzdy,
             ox: 0.0,
             oy: 0.0,
-        }
+        };
+        (plane, r.y)
     }
 
     /// The plane through the fixed-point positions `(fx, fy)` (see
     /// [`crate::setup`]) with depths `z`, computed in f64 from the exact
     /// integers and referred to the grid point `(ox, oy)` (a pixel of the
     /// triangle): for clipped triangles, whose vertices may lie far
-    /// outside the target. `origin` as in [`new`](Self::new), in pixels.
+    /// outside the target. `origin` as in
+    /// [`with_reciprocal`](Self::with_reciprocal), in pixels.
+    /// Out of line: clipping is rare, and setup's hot path stays small.
+    #[cold]
+    #[inline(never)]
     pub(crate) fn exact(
         fx: [i64; 3],
         fy: [i64; 3],

@@ -129,8 +129,8 @@ pub(crate) fn setup(
 /// Sets up a triangle from its projected vertices (`None`: the divide
 /// failed, a degenerate triangle); `clipped` when they come from clipping
 /// (see [`DepthPlane::exact`]); `samples` per pixel, 1 or 4 (see
-/// [`crate::msaa`]).
-#[inline]
+/// [`crate::msaa`]). Always inlined: it is the per-triangle hot path.
+#[inline(always)]
 pub(crate) fn setup_projected(
     q: [Option<Projected>; 3],
     mut verts: [u32; 3],
@@ -199,17 +199,19 @@ pub(crate) fn setup_projected(
     // The setup's grid: pixel centres (pixel i at x = i) for one sample,
     // pixel corners for multisampling, as in llvmpipe.
     let origin = if samples == 1 { 0.5 } else { 0.0 };
-    let depth = if clipped {
+    let (depth, inv_area) = if clipped {
         let z = screen.map(|s| s[2]);
-        DepthPlane::exact(
+        let plane = DepthPlane::exact(
             fx_submitted,
             fy_submitted,
             z,
             origin,
             (px0 as u32, py0 as u32),
-        )
+        );
+        (plane, 1.0 / area as f32)
     } else {
-        DepthPlane::new(lavapipe_order(area).map(|i| screen[i]), origin)
+        let v = lavapipe_order(area).map(|i| screen[i]);
+        DepthPlane::with_reciprocal(v, origin, area as f32)
     };
 
     Ok(TriSetup {
@@ -220,7 +222,7 @@ pub(crate) fn setup_projected(
         min_y: py0 as u32,
         max_x: px1 as u32,
         max_y: py1 as u32,
-        inv_area: 1.0 / area as f32,
+        inv_area,
         depth,
         inv_w,
         verts,

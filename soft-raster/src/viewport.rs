@@ -35,17 +35,25 @@ pub(crate) fn fma(a: f32, b: f32, c: f32) -> f32 {
     #[cfg(not(target_feature = "fma"))]
     {
         let s = f64::from(a) * f64::from(b) + f64::from(c);
-        let m = s.abs();
-        // The low 29 of f64's 52 fraction bits are those f32 drops: a
-        // midpoint has only the top one of them set.
-        let midpoint = s.to_bits() & 0x1FFF_FFFF == 0x1000_0000;
-        let normal = m >= f64::from(f32::MIN_POSITIVE) && m <= f64::from(f32::MAX);
-        if (normal || m == 0.0) && !midpoint {
+        if rounds_once(s) {
             s as f32
         } else {
             a.mul_add(b, c)
         }
     }
+}
+
+/// Whether rounding the f64 `s` (the f64 rounding of an exact `a · b + c`
+/// of f32 values) to f32 gives the correctly rounded f32 of the exact
+/// value: `s` is zero or in the normal f32 range and not an f32 rounding
+/// midpoint (the low 29 of f64's 52 fraction bits are those f32 drops: a
+/// midpoint has only the top one of them set).
+#[inline(always)]
+pub(crate) fn rounds_once(s: f64) -> bool {
+    let m = s.abs();
+    let midpoint = (s.to_bits() as u32) & 0x1FFF_FFFF == 0x1000_0000;
+    let normal = m >= f64::from(f32::MIN_POSITIVE) && m <= f64::from(f32::MAX);
+    (normal | (m == 0.0)) & !midpoint
 }
 
 /// [`fma`] on four lanes.
@@ -57,12 +65,16 @@ pub(crate) fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4 {
     }
     #[cfg(not(target_feature = "fma"))]
     {
-        glam::Vec4::new(
-            fma(a.x, b.x, c.x),
-            fma(a.y, b.y, c.y),
-            fma(a.z, b.z, c.z),
-            fma(a.w, b.w, c.w),
-        )
+        // Lane-wise in f64 with one check for all four (the compiler
+        // vectorizes this); the rare lanes that cannot tell take `fma`.
+        let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
+        let s: [f64; 4] =
+            core::array::from_fn(|k| f64::from(a[k]) * f64::from(b[k]) + f64::from(c[k]));
+        if s.iter().fold(true, |ok, &s| ok & rounds_once(s)) {
+            glam::Vec4::from_array(s.map(|s| s as f32))
+        } else {
+            glam::Vec4::from_array(core::array::from_fn(|k| fma(a[k], b[k], c[k])))
+        }
     }
 }
 
