@@ -17,7 +17,7 @@ use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
-use crate::target::{TILE, Target};
+use crate::target::{TILE, Target, TileMut};
 use crate::viewport::Viewport;
 
 /// Triangles per setup task; the number of tasks is independent of the
@@ -434,60 +434,19 @@ where
         });
 
     // Rasterization: tiles in parallel, each drawing its triangles in
-    // submission order (chunks are contiguous, in order).
+    // submission order (chunks are contiguous, in order), by the one- or
+    // the four-sample path (each monomorphized on its own).
     let chunks = &chunks[..n_chunks];
-    let counts = target
-        .tiles_mut()
-        .into_par_iter()
-        .enumerate()
-        .map(|(t, mut tile)| {
-            let mut counts = TileCounts::default();
-            let enc = Srgb8Encoder::get();
-            let mut batch = None;
-            let mut sample_batch = None;
-            for chunk in chunks {
-                for &tri in &chunk.bins[t] {
-                    let setup = &chunk.tris[tri as usize];
-                    let v = setup.verts.map(|r| {
-                        let r = r as usize;
-                        if r < shaded.len() {
-                            &shaded[r].1
-                        } else {
-                            &chunk.extra[r - shaded.len()].1
-                        }
-                    });
-                    if ctx.samples == 1 {
-                        rasterize_in_tile(
-                            setup,
-                            v,
-                            &mut tile,
-                            state,
-                            fs,
-                            enc,
-                            &mut counts,
-                            &mut batch,
-                        );
-                    } else {
-                        rasterize_in_tile_4x(
-                            setup,
-                            v,
-                            &mut tile,
-                            state,
-                            fs,
-                            enc,
-                            &mut counts,
-                            &mut sample_batch,
-                        );
-                    }
-                }
-            }
-            counts
+    let enc = Srgb8Encoder::get();
+    let counts = if ctx.samples == 1 {
+        raster_tiles(target, chunks, shaded, |t, v, tile, counts, batch| {
+            rasterize_in_tile(t, v, tile, state, fs, enc, counts, batch)
         })
-        .reduce(TileCounts::default, |a, b| TileCounts {
-            shaded: a.shaded + b.shaded,
-            discarded: a.discarded + b.discarded,
-            written: a.written + b.written,
-        });
+    } else {
+        raster_tiles(target, chunks, shaded, |t, v, tile, counts, batch| {
+            rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
+        })
+    };
 
     let mut stats = Stats {
         vertices_shaded: shaded.len() as u64,
@@ -500,6 +459,50 @@ where
     stats.fragments_discarded = counts.discarded;
     stats.fragments_written = counts.written;
     stats
+}
+
+/// Runs `raster` over every tile in parallel, for each tile on its
+/// binned triangles in submission order with one batch (`B`) per tile, and
+/// sums the tiles' counters.
+fn raster_tiles<V, B, R>(
+    target: &mut Target,
+    chunks: &[Chunk<V>],
+    shaded: &[ClipVertex<V>],
+    raster: R,
+) -> TileCounts
+where
+    V: Affine + Send + Sync,
+    B: Send,
+    R: Fn(&TriSetup, [&V; 3], &mut TileMut<'_>, &mut TileCounts, &mut Option<B>) + Sync,
+{
+    target
+        .tiles_mut()
+        .into_par_iter()
+        .enumerate()
+        .map(|(t, mut tile)| {
+            let mut counts = TileCounts::default();
+            let mut batch = None;
+            for chunk in chunks {
+                for &tri in &chunk.bins[t] {
+                    let setup = &chunk.tris[tri as usize];
+                    let v = setup.verts.map(|r| {
+                        let r = r as usize;
+                        if r < shaded.len() {
+                            &shaded[r].1
+                        } else {
+                            &chunk.extra[r - shaded.len()].1
+                        }
+                    });
+                    raster(setup, v, &mut tile, &mut counts, &mut batch);
+                }
+            }
+            counts
+        })
+        .reduce(TileCounts::default, |a, b| TileCounts {
+            shaded: a.shaded + b.shaded,
+            discarded: a.discarded + b.discarded,
+            written: a.written + b.written,
+        })
 }
 
 /// What setup needs of a vertex, computed once per vertex.
