@@ -9,7 +9,8 @@
 //! from the exact fixed-point positions in f64 instead, referred to a pixel
 //! of the triangle's clamped bounding box ([`DepthPlane::exact`]).
 
-use crate::viewport::{fma, fma4};
+use crate::target::TILE;
+use crate::viewport::{fma, fma4, rounds_once};
 
 /// `z(x, y) = fma(dzdy, y − oy, fma(dzdx, x − ox, a0))`, with `(x, y)` on
 /// the setup's grid: pixel centres for one sample per pixel (pixel `i` at
@@ -119,8 +120,9 @@ impl DepthPlane {
         )
     }
 
-    /// [`at`](Self::at) at four x positions on one row.
-    #[inline(always)]
+    /// [`at`](Self::at) at four x positions on one row (tests: the
+    /// reference of [`DepthColumns::at4`]).
+    #[cfg(test)]
     pub(crate) fn at4(&self, x: glam::Vec4, y: f32) -> glam::Vec4 {
         fma4(
             glam::Vec4::splat(self.dzdy),
@@ -131,6 +133,74 @@ impl DepthPlane {
                 glam::Vec4::splat(self.a0),
             ),
         )
+    }
+}
+
+/// A plane's inner FMA, `fma(dzdx, x − ox, a0)`, for the columns of one
+/// triangle's span in one tile (wide spans only: it is 512 bytes), so that
+/// each pixel needs one more rounding: `fma(dzdy, y − oy, u)`, done as the
+/// exact f64 product plus `u` rounded once (see [`rounds_once`]), with
+/// [`fma`] where that cannot tell. The same bits as [`DepthPlane::at`].
+pub(crate) struct DepthColumns {
+    x0: u32,
+    u: [f64; TILE as usize],
+}
+
+/// A plane's row term: `dzdy · (y − oy)`, exact in f64.
+#[derive(Clone, Copy)]
+pub(crate) struct DepthRow {
+    dzdy: f32,
+    y: f32,
+    v: f64,
+}
+
+impl DepthPlane {
+    /// The columns `x0..=x1` (within one tile: at most [`TILE`]).
+    #[inline]
+    pub(crate) fn columns(&self, x0: u32, x1: u32) -> DepthColumns {
+        let mut u = [0.0; TILE as usize];
+        for (k, u) in u.iter_mut().enumerate().take((x1 - x0 + 1) as usize) {
+            *u = f64::from(fma(self.dzdx, (x0 + k as u32) as f32 - self.ox, self.a0));
+        }
+        DepthColumns { x0, u }
+    }
+
+    /// The row term of row `y`.
+    #[inline(always)]
+    pub(crate) fn row(&self, y: u32) -> DepthRow {
+        let y = y as f32 - self.oy;
+        DepthRow {
+            dzdy: self.dzdy,
+            y,
+            v: f64::from(self.dzdy) * f64::from(y),
+        }
+    }
+}
+
+impl DepthColumns {
+    /// [`DepthPlane::at`] at column `x` of `row`: the same bits (tests).
+    #[cfg(test)]
+    pub(crate) fn at(&self, row: DepthRow, x: u32) -> f32 {
+        let u = self.u[(x - self.x0) as usize];
+        let s = row.v + u;
+        if rounds_once(s) {
+            s as f32
+        } else {
+            fma(row.dzdy, row.y, u as f32)
+        }
+    }
+
+    /// [`at`](Self::at) at columns `x .. x + 4`.
+    #[inline(always)]
+    pub(crate) fn at4(&self, row: DepthRow, x: u32) -> glam::Vec4 {
+        let k = (x - self.x0) as usize;
+        let u: [f64; 4] = self.u[k..k + 4].try_into().expect("four columns");
+        let s = u.map(|u| row.v + u);
+        if s.iter().fold(true, |ok, &s| ok & rounds_once(s)) {
+            glam::Vec4::from_array(s.map(|s| s as f32))
+        } else {
+            glam::Vec4::from_array(u.map(|u| fma(row.dzdy, row.y, u as f32)))
+        }
     }
 }
 
@@ -170,6 +240,15 @@ mod tests {
         );
         for [x, y, z] in v {
             assert!((e.at(x - 0.5, y - 0.5) - z).abs() < 1e-6);
+        }
+        let (cols, row) = (p.columns(1, 5), p.row(9));
+        let four = cols.at4(row, 1);
+        for x in 1..=5u32 {
+            let at = p.at(x as f32, 9.0);
+            assert_eq!(cols.at(row, x).to_bits(), at.to_bits());
+            if x <= 4 {
+                assert_eq!(four[x as usize - 1].to_bits(), at.to_bits());
+            }
         }
         let four = p.at4(glam::Vec4::new(1.0, 2.0, 3.0, 4.0), 9.0);
         for (k, x) in [1.0, 2.0, 3.0, 4.0].into_iter().enumerate() {

@@ -13,6 +13,7 @@
 use shaders::FragmentInput;
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
 
+use crate::depth_plane::DepthColumns;
 use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
 use crate::setup::{HALF, ONE, TriSetup};
 use crate::state::{Interpolation, PipelineState};
@@ -109,6 +110,8 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     // Per-triangle constants of the interpolation, computed at the first
     // covered pixel (many small triangles cover none).
     let mut interp: Option<Interp<V>> = None;
+    // Wide spans only (see `DepthColumns`).
+    let mut columns: Option<DepthColumns> = None;
     let ed = t.edges();
     let step = [ed.a[0] * ONE, ed.a[1] * ONE, ed.a[2] * ONE];
     let sx = x0 as i64 * ONE + HALF;
@@ -171,6 +174,8 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         ];
         let interp = interp.get_or_insert_with(|| Interp::new(v));
         let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
+        let columns = columns.get_or_insert_with(|| t.depth.columns(x0, x1));
+        let row = t.depth.row(y);
         let (mut x, last) = (x0 + k0 as u32, x0 + k1 as u32);
         // Four pixels at a time: barycentrics, depth and the depth test in
         // glam's SIMD `Vec4` lanes (the same f32 operations as the scalar
@@ -187,11 +192,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 ) * t.inv_area
             };
             let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
-            let xs = glam::Vec4::new(x as f32, (x + 1) as f32, (x + 2) as f32, (x + 3) as f32);
-            let depth = t
-                .depth
-                .at4(xs, y as f32)
-                .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+            let depth = columns.at4(row, x).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
             let mut pass = depth_test4(state, depth, stored);
