@@ -756,12 +756,13 @@ mod swirl {
 /// 2 by more than 2/255 (7/255 at near-black, where sRGB is steepest: a
 /// visibility difference of about 0.002), so it misses the common
 /// tolerance's 4/255 bound. Quantizing the CPU's weights to 8 sub-texel
-/// bits made it worse (12/255), so lavapipe's weights are float; the
-/// likely cause is the depth maps themselves (soft-raster's depth plane
-/// through the snapped vertices, issue 10 part 1). Run it with
-/// `--ignored` once that part is in.
+/// bits made it worse (12/255), so lavapipe's weights are float. The
+/// lavapipe depth planes of issue 10 part 1 did not change it (rerun after
+/// they landed: still 2 pixels, max 7/255, PSNR 72.3 dB), so the depth
+/// maps are not the cause; lavapipe's comparison filtering at texel
+/// boundaries is the next suspect. Run it with `--ignored`.
 #[test]
-#[ignore = "2 of 49 152 pixels beyond 4/255 until depth planes match lavapipe's (issue 10 part 1)"]
+#[ignore = "2 of 49 152 pixels beyond 4/255 (max 7/255): cause not found yet, see above"]
 fn shadow_visibility_agrees_texel_for_texel() {
     let mut scene = scene("shadows", WIDTH, HEIGHT)
         .expect("known scene")
