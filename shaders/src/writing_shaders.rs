@@ -118,6 +118,17 @@
 //!   backend records the coordinates over each 2 × 2 quad (see
 //!   [`derivatives`](crate::derivatives) for how, and its two documented
 //!   differences).
+//! - Loops over the frame's lights and shadow maps take their bounds from
+//!   [`scene_light_count(frame)`](crate::shader_ops::scene_light_count) and
+//!   [`scene_shadow_count(frame)`](crate::shader_ops::scene_shadow_count),
+//!   and code for one light kind is guarded with
+//!   [`scene_has_light_kind(frame, LIGHT_SPOT)`](crate::shader_ops::scene_has_light_kind):
+//!   the values are the frame's own on both backends, and the GPU backend
+//!   compiles each pipeline for the scene's counts and kinds (pipeline
+//!   constants), so a scene with one directional light and no shadows runs
+//!   a loop of one and no shadow or spot-light code. The built-in lighting
+//!   does this; a material that reads `frame.light_count` directly works
+//!   too, without the specialization.
 //! - Varyings are declared with [`varyings!`](crate::varyings): points,
 //!   vectors, normals, linear colours and `f32`, at most
 //!   [`MAX_VARYING_FLOATS`](crate::program::MAX_VARYING_FLOATS) lanes,
