@@ -263,6 +263,23 @@ impl Target {
     pub fn to_image(&self) -> Result<Image, ImageError> {
         let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
         let pixels = image.pixels_mut();
+        if let (1, ColorTiles::Srgb8(px)) = (self.samples, &self.color) {
+            // One sample, stored as the output bytes: copy each tile's row
+            // runs (contiguous within a tile), no per-pixel dispatch. The
+            // per-pixel path below was 2–3× slower here (perf, peers bench).
+            let width = self.width as usize;
+            for y in 0..self.height {
+                let row = &mut pixels[y as usize * width..][..width];
+                for x0 in (0..self.width).step_by(TILE as usize) {
+                    let run = (TILE.min(self.width - x0)) as usize;
+                    let src = &px[self.offset(x0, y)..][..run];
+                    for (d, s) in row[x0 as usize..][..run].iter_mut().zip(src) {
+                        *d = Color::<Srgba8>::new(s[0], s[1], s[2], s[3]);
+                    }
+                }
+            }
+            return Ok(image);
+        }
         for y in 0..self.height {
             for x in 0..self.width {
                 let i = self.offset(x, y);

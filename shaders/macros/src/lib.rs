@@ -460,7 +460,7 @@ fn function(
     }
 
     CheckedProducts.visit_block_mut(&mut f.block);
-    let tokens = quote!(#[inline] #f);
+    let tokens = quote!(#[inline(always)] #f);
     let entry = if is_vertex || is_fragment {
         Some((
             is_vertex,
