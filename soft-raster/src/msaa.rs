@@ -14,9 +14,9 @@
 use typed_math::Affine;
 
 use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
-use crate::quad::{BatchShader, neighbours};
+use crate::quad::BatchShader;
 use crate::raster::{
-    Batch, DiscardMask, Interp, MAX_BATCH, TileCounts, depth_test4, push_fragment,
+    Batch, Interp, MAX_BATCH, TileCounts, depth_test4, push_fragment, shade_batch,
 };
 use crate::setup::{HALF, ONE, TriSetup};
 use crate::state::PipelineState;
@@ -181,30 +181,7 @@ fn flush_4x<V: Affine, FS>(
     FS: BatchShader<V>,
 {
     let batch = &mut b.batch;
-    let n = batch.len;
-    if n == 0 {
-        return;
-    }
-    batch.len = 0;
-    batch.quads.clear();
-    if fs.wants_quads()
-        && let Some(interp) = interp
-    {
-        for input in &batch.inputs[..n] {
-            let (x, y) = (input.position.x() as u32, input.position.y() as u32);
-            batch.quads.push(neighbours(t, interp, state, x, y));
-        }
-    }
-    let discard = fs.shade(
-        &batch.inputs[..n],
-        &batch.varyings[..n],
-        &batch.quads,
-        &mut batch.colors[..n],
-    ) & (DiscardMask::MAX >> (DiscardMask::BITS as usize - n));
-    let discarded = u64::from(discard.count_ones());
-    counts.shaded += n as u64;
-    counts.discarded += discarded;
-    counts.written += n as u64 - discarded;
+    let (n, discard) = shade_batch(batch, t, interp, state, fs, counts);
     for k in 0..n {
         if discard >> k & 1 != 0 {
             continue;

@@ -350,28 +350,23 @@ pub(crate) fn interpolate<V: Affine>(
     }
 }
 
-/// Shades the batch with one call of `fs` and merges the fragments it kept
-/// into the tile in order (depth write, then blend), leaving it empty.
-/// The batch's fragments all belong to `t` (it is flushed at the end of
-/// each triangle), whose interpolation `interp` gives the quad neighbours
-/// of a shader that wants them.
-#[allow(clippy::too_many_arguments)]
+/// Shades the `n` fragments of the batch with one call of `fs` (with
+/// their quad neighbours when `fs` wants them, from triangle `t`'s
+/// interpolation `interp`), counts them, and empties the batch; returns
+/// `n` and the mask of the fragments `fs` discarded. The merge that
+/// follows is the caller's (one sample or four).
 #[inline(always)]
-fn flush<V: Affine, FS>(
+pub(crate) fn shade_batch<V: Affine, FS: BatchShader<V>>(
     batch: &mut Batch<V>,
     t: &TriSetup,
     interp: Option<&Interp<V>>,
-    tile: &mut TileMut<'_>,
     state: &PipelineState,
     fs: &FS,
-    enc: Srgb8Encoder,
     counts: &mut TileCounts,
-) where
-    FS: BatchShader<V>,
-{
+) -> (usize, DiscardMask) {
     let n = batch.len;
     if n == 0 {
-        return;
+        return (0, 0);
     }
     batch.len = 0;
     batch.quads.clear();
@@ -393,6 +388,29 @@ fn flush<V: Affine, FS>(
     counts.shaded += n as u64;
     counts.discarded += discarded;
     counts.written += n as u64 - discarded;
+    (n, discard)
+}
+
+/// Shades the batch with one call of `fs` and merges the fragments it kept
+/// into the tile in order (depth write, then blend), leaving it empty.
+/// The batch's fragments all belong to `t` (it is flushed at the end of
+/// each triangle), whose interpolation `interp` gives the quad neighbours
+/// of a shader that wants them.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn flush<V: Affine, FS>(
+    batch: &mut Batch<V>,
+    t: &TriSetup,
+    interp: Option<&Interp<V>>,
+    tile: &mut TileMut<'_>,
+    state: &PipelineState,
+    fs: &FS,
+    enc: Srgb8Encoder,
+    counts: &mut TileCounts,
+) where
+    FS: BatchShader<V>,
+{
+    let (n, discard) = shade_batch(batch, t, interp, state, fs, counts);
     for k in 0..n {
         if discard >> k & 1 != 0 {
             continue;
