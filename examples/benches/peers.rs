@@ -11,6 +11,7 @@
 //! PEERS_ROUNDS=11 cargo bench -p examples --features gpu --bench peers
 //! cargo bench -p examples --bench peers                            # CPU peers only
 //! PEERS_CELLS=2k cargo bench -p examples --features gpu --bench peers  # cells whose label has "2k"
+//! PEERS_ONLY=Soft1,Euc cargo bench -p examples --bench peers  # these renderers only (profiling)
 //! ```
 //!
 //! Cells: the issue's UV spheres (2k–500k triangles filling 87% of the
@@ -415,6 +416,12 @@ fn main() {
     let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (lavapipe)");
     // `PEERS_CELLS=2k` keeps only the cells whose label contains "2k".
     let only = std::env::var("PEERS_CELLS").unwrap_or_default();
+    // `PEERS_ONLY=Soft1,Euc` times only these renderers (names as in
+    // `Peer`), e.g. to profile one of them.
+    let renderers = std::env::var("PEERS_ONLY").unwrap_or_default();
+    let timed = |p: Peer| {
+        renderers.is_empty() || renderers.split(',').any(|n| n.trim() == format!("{p:?}"))
+    };
     let before = load();
     let mut rows = Vec::new();
     for cell in cells(quick).into_iter().filter(|c| c.label.contains(&only)) {
@@ -432,7 +439,7 @@ fn main() {
             if round % 2 == 1 {
                 order.reverse();
             }
-            for i in order {
+            for i in order.into_iter().filter(|&i| timed(PEERS[i])) {
                 if let Some(d) = r.time(PEERS[i], samples) {
                     t[i].push(d);
                 }

@@ -454,6 +454,8 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         check_indices(indices, vertices.len(), 2)?;
         self.shaded.clear();
         self.shaded.extend(vertices.iter().map(&vertex_shader));
+        // Lines write the target's buffers directly.
+        target.settle();
         let mut stats =
             crate::line::draw_lines(target, state, &self.shaded, indices, &fragment_shader);
         stats.vertices_shaded = vertices.len() as u64;
@@ -545,6 +547,8 @@ where
         .into_par_iter()
         .enumerate()
         .map(|(t, mut tile)| {
+            // The frame's clear, on the thread that draws the tile.
+            tile.settle();
             let mut counts = TileCounts::default();
             let mut batch = None;
             for chunk in chunks {

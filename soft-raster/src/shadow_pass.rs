@@ -44,7 +44,13 @@ fn copy_depth(target: &Target, out: &mut [f32]) {
         for x0 in (0..w).step_by(TILE as usize) {
             let n = TILE.min(w - x0) as usize;
             let from = target.offset(x0, y as u32);
-            row[x0 as usize..x0 as usize + n].copy_from_slice(&target.depth[from..from + n]);
+            let to = &mut row[x0 as usize..x0 as usize + n];
+            if target.is_stale(from) {
+                // Nothing drew into this tile: it holds the clear depth.
+                to.fill(target.stored_depth(from));
+            } else {
+                to.copy_from_slice(&target.depth[from..from + n]);
+            }
         }
     }
 }

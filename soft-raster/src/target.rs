@@ -43,6 +43,12 @@ pub(crate) enum ColorTiles {
 /// [`MAX_IMAGE_SIDE`](shaders::image::MAX_IMAGE_SIDE), so at most
 /// 4 × 20 bytes per pixel of such a square. Allocation failure is
 /// [`DrawError::OutOfMemory`], not an abort.
+///
+/// [`clear`](Target::clear) writes nothing at once: each tile is cleared
+/// by the thread that next draws into it (or when it is read), while the
+/// tile is in that core's cache. A frame then passes over the target's
+/// memory once instead of twice; the clear and the image copy were a
+/// fifth of a 1080p frame of 2k triangles (perf, `peers` bench).
 #[derive(Clone, Debug)]
 pub struct Target {
     width: u32,
@@ -52,6 +58,24 @@ pub struct Target {
     samples: u32,
     pub(crate) color: ColorTiles,
     pub(crate) depth: Vec<f32>,
+    /// The last clear's values, for the tiles still `stale`.
+    clear_value: TileClear,
+    /// Per tile: not written since the last clear, so its memory is
+    /// outdated and `clear_value` is its content.
+    stale: Vec<bool>,
+}
+
+/// The values a cleared tile holds, as stored.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct TileClear {
+    color: ClearColor,
+    depth: f32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum ClearColor {
+    Srgb8([u8; 4]),
+    Linear([f32; 4]),
 }
 
 /// A mutable view of one tile, handed to one rendering thread.
@@ -64,6 +88,30 @@ pub(crate) struct TileMut<'a> {
     pub color: ColorTileMut<'a>,
     /// Samples per pixel; pixel `i`'s samples are `i · samples ..`.
     pub depth: &'a mut [f32],
+    /// A clear this tile still owes (see [`TileMut::settle`]).
+    pending: Option<TileClear>,
+}
+
+impl TileMut<'_> {
+    /// Writes the clear the tile still owes, if any. Whoever takes tiles
+    /// from [`Target::tiles_mut`] calls this before touching `color` or
+    /// `depth`, on the thread that draws the tile.
+    #[inline]
+    pub(crate) fn settle(&mut self) {
+        let Some(clear) = self.pending.take() else {
+            return;
+        };
+        match (&mut self.color, clear.color) {
+            (ColorTileMut::Srgb8(px), ClearColor::Srgb8(c)) => px.fill(c),
+            (ColorTileMut::Linear(px), ClearColor::Linear(c)) => px.fill(c),
+            // `Target::clear` stores the colour in the target's own format.
+            (ColorTileMut::Srgb8(px), ClearColor::Linear(c)) => {
+                px.fill(encode_pixel(Color::<LinearRgba>::from_array(c)))
+            }
+            (ColorTileMut::Linear(px), ClearColor::Srgb8(_)) => px.fill([0.0; 4]),
+        }
+        self.depth.fill(clear.depth);
+    }
 }
 
 pub(crate) enum ColorTileMut<'a> {
@@ -145,6 +193,13 @@ impl Target {
             ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(filled(n, [0; 4], width, height)?),
             ColorFormat::Rgba32Float => ColorTiles::Linear(filled(n, [0.0; 4], width, height)?),
         };
+        let clear_value = TileClear {
+            color: match color {
+                ColorTiles::Srgb8(_) => ClearColor::Srgb8([0; 4]),
+                ColorTiles::Linear(_) => ClearColor::Linear([0.0; 4]),
+            },
+            depth: 1.0,
+        };
         Ok(Self {
             width,
             height,
@@ -153,6 +208,8 @@ impl Target {
             samples,
             color,
             depth: filled(n, 1.0, width, height)?,
+            clear_value,
+            stale: vec![false; (tiles_x * tiles_y) as usize],
         })
     }
 
@@ -185,17 +242,42 @@ impl Target {
     /// Fills the colour buffer with `color` (encoded for sRGB targets) and
     /// the depth buffer with `depth`.
     /// A NaN depth clears to 1.0; others are clamped to [0, 1].
+    ///
+    /// ```
+    /// use soft_raster::{ColorFormat, Target};
+    /// use typed_math::linear_rgba;
+    /// let mut t = Target::new(100, 70, ColorFormat::Rgba8Srgb).unwrap();
+    /// t.clear(linear_rgba(1.0, 0.0, 0.0, 1.0), 0.25);
+    /// assert_eq!(t.depth_at(99, 69), Some(0.25));
+    /// assert_eq!(t.to_image().unwrap().pixel(0, 0).unwrap().to_array(), [255, 0, 0, 255]);
+    /// ```
     pub fn clear(&mut self, color: Color<LinearRgba>, depth: f32) {
         let depth = if depth.is_nan() {
             1.0
         } else {
             depth.clamp(0.0, 1.0)
         };
-        match &mut self.color {
-            ColorTiles::Srgb8(px) => px.fill(encode_pixel(color)),
-            ColorTiles::Linear(px) => px.fill(color.to_array()),
+        let color = match &self.color {
+            ColorTiles::Srgb8(_) => ClearColor::Srgb8(encode_pixel(color)),
+            ColorTiles::Linear(_) => ClearColor::Linear(color.to_array()),
+        };
+        self.clear_value = TileClear { color, depth };
+        self.stale.fill(true);
+    }
+
+    /// Writes every clear the tiles still owe (for code that writes the
+    /// buffers directly instead of through [`tiles_mut`](Target::tiles_mut)).
+    pub(crate) fn settle(&mut self) {
+        for mut tile in self.tiles_mut() {
+            tile.settle();
         }
-        self.depth.fill(depth);
+    }
+
+    /// Whether the sample at storage index `i` still holds the last clear
+    /// (its tile was not written since).
+    #[inline]
+    pub(crate) fn is_stale(&self, i: usize) -> bool {
+        self.stale[i / (TILE_PIXELS * self.samples as usize)]
     }
 
     /// The storage index of pixel (x, y)'s first sample.
@@ -206,6 +288,17 @@ impl Target {
 
     /// The stored colour at storage index `i`, in linear light.
     fn stored_color(&self, i: usize) -> [f32; 4] {
+        if self.is_stale(i) {
+            return match self.clear_value.color {
+                ClearColor::Srgb8([r, g, b, a]) => [
+                    srgb8_decode(r),
+                    srgb8_decode(g),
+                    srgb8_decode(b),
+                    a as f32 / 255.0,
+                ],
+                ClearColor::Linear(c) => c,
+            };
+        }
         match &self.color {
             ColorTiles::Srgb8(px) => {
                 let [r, g, b, a] = px[i];
@@ -244,14 +337,24 @@ impl Target {
     /// The depth at pixel (x, y) (of its first sample in a multisampled
     /// target), or `None` outside.
     pub fn depth_at(&self, x: u32, y: u32) -> Option<f32> {
-        (x < self.width && y < self.height).then(|| self.depth[self.offset(x, y)])
+        (x < self.width && y < self.height).then(|| self.stored_depth(self.offset(x, y)))
     }
 
     /// The depth of sample `sample` of pixel (x, y), or `None` outside the
     /// target or past its sample count.
     pub fn sample_depth_at(&self, x: u32, y: u32, sample: u32) -> Option<f32> {
         (x < self.width && y < self.height && sample < self.samples)
-            .then(|| self.depth[self.offset(x, y) + sample as usize])
+            .then(|| self.stored_depth(self.offset(x, y) + sample as usize))
+    }
+
+    /// The depth at storage index `i`.
+    #[inline]
+    pub(crate) fn stored_depth(&self, i: usize) -> f32 {
+        if self.is_stale(i) {
+            self.clear_value.depth
+        } else {
+            self.depth[i]
+        }
     }
 
     /// The colour buffer as an RGBA8 sRGB image (linear targets are encoded,
@@ -261,45 +364,72 @@ impl Target {
     /// [`ImageError::OutOfMemory`](shaders::ImageError::OutOfMemory), not
     /// an abort.
     pub fn to_image(&self) -> Result<Image, ImageError> {
-        let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
-        let pixels = image.pixels_mut();
+        let (width, height) = (self.width, self.height);
+        let n = width as usize * height as usize;
+        // Filled row by row below, not first with a placeholder: the fill
+        // was a pass over the image's memory of its own.
+        let mut pixels = Vec::new();
+        pixels
+            .try_reserve_exact(n)
+            .map_err(|_| ImageError::OutOfMemory {
+                width,
+                height,
+                bytes: (n as u64).saturating_mul(size_of::<Color<Srgba8>>() as u64),
+            })?;
+        let srgba = |[r, g, b, a]: [u8; 4]| Color::<Srgba8>::new(r, g, b, a);
         if let (1, ColorTiles::Srgb8(px)) = (self.samples, &self.color) {
             // One sample, stored as the output bytes: copy each tile's row
             // runs (contiguous within a tile), no per-pixel dispatch. The
             // per-pixel path below was 2–3× slower here (perf, peers bench).
-            let width = self.width as usize;
-            for y in 0..self.height {
-                let row = &mut pixels[y as usize * width..][..width];
-                for x0 in (0..self.width).step_by(TILE as usize) {
-                    let run = (TILE.min(self.width - x0)) as usize;
-                    let src = &px[self.offset(x0, y)..][..run];
-                    for (d, s) in row[x0 as usize..][..run].iter_mut().zip(src) {
-                        *d = Color::<Srgba8>::new(s[0], s[1], s[2], s[3]);
+            let clear = match self.clear_value.color {
+                ClearColor::Srgb8(c) => c,
+                ClearColor::Linear(_) => [0; 4],
+            };
+            for y in 0..height {
+                for x0 in (0..width).step_by(TILE as usize) {
+                    let run = (TILE.min(width - x0)) as usize;
+                    let from = self.offset(x0, y);
+                    if self.is_stale(from) {
+                        pixels.extend(core::iter::repeat_n(srgba(clear), run));
+                    } else {
+                        // The stored bytes are the pixels: a memcpy.
+                        pixels.extend_from_slice(Color::<Srgba8>::slice_from_storage(
+                            &px[from..][..run],
+                        ));
                     }
                 }
             }
-            return Ok(image);
-        }
-        for y in 0..self.height {
-            for x in 0..self.width {
-                let i = self.offset(x, y);
-                let [r, g, b, a] = match &self.color {
-                    ColorTiles::Srgb8(px) if self.samples == 1 => px[i],
-                    ColorTiles::Linear(px) if self.samples == 1 => {
-                        encode_pixel(Color::<LinearRgba>::from_array(px[i]))
-                    }
-                    _ => encode_pixel(self.color_at(x, y).expect("inside")),
-                };
-                pixels[y as usize * self.width as usize + x as usize] =
-                    Color::<Srgba8>::new(r, g, b, a);
+        } else {
+            for y in 0..height {
+                for x in 0..width {
+                    let i = self.offset(x, y);
+                    let p = match &self.color {
+                        ColorTiles::Srgb8(px) if self.samples == 1 && !self.is_stale(i) => px[i],
+                        ColorTiles::Linear(px) if self.samples == 1 && !self.is_stale(i) => {
+                            encode_pixel(Color::<LinearRgba>::from_array(px[i]))
+                        }
+                        _ => encode_pixel(self.color_at(x, y).expect("inside")),
+                    };
+                    pixels.push(srgba(p));
+                }
             }
         }
-        Ok(image)
+        Image::from_pixels(width, height, pixels)
     }
 
     /// Splits the target into independent mutable tiles, in tile order.
+    ///
+    /// A tile that still owes the last clear carries it: the caller must
+    /// [`settle`](TileMut::settle) each tile before touching its pixels.
     pub(crate) fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
         let (w, h, tx) = (self.width, self.height, self.tiles_x);
+        let clear = self.clear_value;
+        // Every stale tile is handed out with its clear, so none stays stale.
+        let pending: Vec<Option<TileClear>> = self
+            .stale
+            .iter_mut()
+            .map(|stale| core::mem::take(stale).then_some(clear))
+            .collect();
         let per_tile = TILE_PIXELS * self.samples as usize;
         let rect = move |t: usize| {
             let (x0, y0) = ((t as u32 % tx) * TILE, (t as u32 / tx) * TILE);
@@ -310,11 +440,13 @@ impl Target {
             depth: &'a mut [f32],
             per_tile: usize,
             rect: impl Fn(usize) -> (u32, u32, u32, u32),
+            pending: Vec<Option<TileClear>>,
         ) -> Vec<TileMut<'a>> {
             colors
                 .zip(depth.chunks_mut(per_tile))
+                .zip(pending)
                 .enumerate()
-                .map(|(t, (color, depth))| {
+                .map(|(t, ((color, depth), pending))| {
                     let (x0, y0, x1, y1) = rect(t);
                     TileMut {
                         x0,
@@ -323,6 +455,7 @@ impl Target {
                         y1,
                         color,
                         depth,
+                        pending,
                     }
                 })
                 .collect()
@@ -333,12 +466,14 @@ impl Target {
                 &mut self.depth,
                 per_tile,
                 rect,
+                pending,
             ),
             ColorTiles::Linear(px) => split(
                 px.chunks_mut(per_tile).map(ColorTileMut::Linear),
                 &mut self.depth,
                 per_tile,
                 rect,
+                pending,
             ),
         }
     }
