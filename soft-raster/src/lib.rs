@@ -19,6 +19,7 @@
 pub mod backend;
 mod clip;
 mod depth_plane;
+mod dispatch;
 mod error;
 mod line;
 mod merge;

@@ -10,6 +10,7 @@ use shaders::FragmentInput;
 use typed_math::{Affine, ClipPoint, Color, LinearRgba};
 
 use crate::clip::{ClipVertex, clip_polygon, outcode};
+use crate::dispatch;
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::msaa::rasterize_in_tile_4x;
@@ -19,7 +20,7 @@ use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_proje
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
 use crate::target::{TILE, Target, TileMut};
-use crate::viewport::Viewport;
+use crate::viewport::{Arithmetic, Portable, Viewport};
 
 /// Triangles per setup task; the number of tasks is independent of the
 /// triangle count only up to [`MAX_CHUNKS`].
@@ -391,10 +392,13 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                 vs(batch, &mut self.shaded);
                 check(batch.len(), self.shaded.len() - before)?;
             }
+            self.projected.resize(self.shaded.len(), VertexInfo::NONE);
             self.shaded
-                .par_iter()
-                .map(|v| VertexInfo::new(v.0, ctx))
-                .collect_into_vec(&mut self.projected);
+                .par_chunks(VERTEX_BATCH)
+                .zip(self.projected.par_chunks_mut(VERTEX_BATCH))
+                .for_each(|(shaded, info)| {
+                    dispatch::run(ProjectVertices { shaded, info, ctx });
+                });
             return Ok(());
         }
         // Overwritten below, like `shaded`.
@@ -425,10 +429,12 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
                 buf.clear();
                 vs(batch, buf);
                 check(batch.len(), buf.len())?;
-                for ((o, i), v) in out.iter_mut().zip(info).zip(buf.iter()) {
-                    *o = *v;
-                    *i = VertexInfo::new(v.0, ctx);
-                }
+                out.copy_from_slice(buf);
+                dispatch::run(ProjectVertices {
+                    shaded: out,
+                    info,
+                    ctx,
+                });
                 Ok(())
             })
     }
@@ -597,6 +603,12 @@ impl VertexInfo {
 
     #[inline(always)]
     fn new(p: ClipPoint, ctx: &SetupContext) -> Self {
+        Self::new_with::<Portable>(p, ctx)
+    }
+
+    /// [`new`](VertexInfo::new) with the arithmetic of `A`.
+    #[inline(always)]
+    fn new_with<A: Arithmetic>(p: ClipPoint, ctx: &SetupContext) -> Self {
         let finite = p.is_finite();
         let view = outcode(p, 1.0);
         let guard = outcode(p, ctx.guard);
@@ -605,10 +617,28 @@ impl VertexInfo {
             view,
             guard,
             projected: if finite && guard == 0 {
-                ctx.viewport.project(p)
+                ctx.viewport.project_with::<A>(p)
             } else {
                 None
             },
+        }
+    }
+}
+
+/// The per-vertex half of setup over a batch of shaded vertices, with the
+/// fastest exact arithmetic of the CPU (see [`dispatch`]).
+struct ProjectVertices<'a, V> {
+    shaded: &'a [ClipVertex<V>],
+    info: &'a mut [VertexInfo],
+    ctx: &'a SetupContext,
+}
+
+impl<V> dispatch::Kernel for ProjectVertices<'_, V> {
+    type Output = ();
+    #[inline(always)]
+    fn run<A: Arithmetic>(self) {
+        for (i, v) in self.info.iter_mut().zip(self.shaded) {
+            *i = VertexInfo::new_with::<A>(v.0, self.ctx);
         }
     }
 }

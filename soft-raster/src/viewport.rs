@@ -99,8 +99,53 @@ pub(crate) fn round_ties_even_to_i64(x: f32) -> i64 {
 /// lavapipe's `round_even((s − 0.5) · 256)`, moved back by the half pixel
 /// (an exact integer addition).
 #[inline(always)]
-pub(crate) fn snap(s: f32) -> i64 {
-    round_ties_even_to_i64((s - 0.5) * ONE as f32) + HALF
+pub(crate) fn snap<A: Arithmetic>(s: f32) -> i64 {
+    A::round_ties_even((s - 0.5) * ONE as f32) + HALF
+}
+
+/// How the viewport's fused multiply-add and the snap's rounding are
+/// computed. Every implementation gives the same bits (both operations are
+/// exactly specified); they differ in speed only. The fast one is used
+/// inside code compiled for the CPU features it needs, which
+/// [`crate::dispatch`] selects at run time.
+pub(crate) trait Arithmetic {
+    /// `a · b + c` rounded once.
+    fn fma(a: f32, b: f32, c: f32) -> f32;
+    /// `x` rounded to the nearest integer, ties to even (finite `x`, below
+    /// 2^62 in magnitude).
+    fn round_ties_even(x: f32) -> i64;
+}
+
+/// The x86-64 baseline (SSE2): [`fma`] in f64 and the branch-free rounding
+/// of [`round_ties_even_to_i64`]. Vertices cost about 150 instructions in
+/// these two (callgrind, 500k-triangle sphere).
+pub(crate) struct Portable;
+
+impl Arithmetic for Portable {
+    #[inline(always)]
+    fn fma(a: f32, b: f32, c: f32) -> f32 {
+        fma(a, b, c)
+    }
+    #[inline(always)]
+    fn round_ties_even(x: f32) -> i64 {
+        round_ties_even_to_i64(x)
+    }
+}
+
+/// One `vfmadd` and one `roundss` instruction, in code compiled with the
+/// `fma` and `sse4.1` target features (elsewhere these are library calls:
+/// correct, but slow).
+pub(crate) struct FmaSse41;
+
+impl Arithmetic for FmaSse41 {
+    #[inline(always)]
+    fn fma(a: f32, b: f32, c: f32) -> f32 {
+        a.mul_add(b, c)
+    }
+    #[inline(always)]
+    fn round_ties_even(x: f32) -> i64 {
+        x.round_ties_even() as i64
+    }
 }
 
 /// The viewport of a `width × height` target, as lavapipe stores it for
@@ -122,14 +167,14 @@ impl Viewport {
     /// Screen x, y and depth of a clip position, and `1 / w`; `None` when
     /// `w ≤ 0` or a result is not finite.
     #[inline(always)]
-    pub(crate) fn screen(&self, p: ClipPoint) -> Option<([f32; 3], f32)> {
+    pub(crate) fn screen<A: Arithmetic>(&self, p: ClipPoint) -> Option<([f32; 3], f32)> {
         let w = p.w();
         if w.is_nan() || w <= 0.0 {
             return None;
         }
         let inv_w = 1.0 / w;
-        let sx = fma(p.x() * inv_w, self.half_width, self.half_width);
-        let sy = fma(p.y() * inv_w, -self.half_height, self.half_height);
+        let sx = A::fma(p.x() * inv_w, self.half_width, self.half_width);
+        let sy = A::fma(p.y() * inv_w, -self.half_height, self.half_height);
         // The depth scale is 1 and the translation 0: fma is the product.
         let sz = p.z() * inv_w;
         (sx.is_finite() && sy.is_finite() && sz.is_finite() && inv_w.is_finite())
@@ -140,10 +185,16 @@ impl Viewport {
     /// viewport and snap.
     #[inline(always)]
     pub(crate) fn project(&self, p: ClipPoint) -> Option<Projected> {
-        let ([sx, sy, sz], inv_w) = self.screen(p)?;
+        self.project_with::<Portable>(p)
+    }
+
+    /// [`project`](Viewport::project) with the arithmetic of `A`.
+    #[inline(always)]
+    pub(crate) fn project_with<A: Arithmetic>(&self, p: ClipPoint) -> Option<Projected> {
+        let ([sx, sy, sz], inv_w) = self.screen::<A>(p)?;
         Some(Projected {
-            fx: snap(sx) as i32,
-            fy: snap(sy) as i32,
+            fx: snap::<A>(sx) as i32,
+            fy: snap::<A>(sy) as i32,
             x: sx,
             y: sy,
             z: sz,
@@ -235,9 +286,9 @@ mod tests {
     #[test]
     fn snapping_rounds_ties_to_even_from_the_pixel_centre() {
         // (s − 0.5) · 256 = 0.5 → 0 (even), 1.5 → 2, −0.5 → 0.
-        assert_eq!(snap(0.5 + 0.5 / 256.0), HALF);
-        assert_eq!(snap(0.5 + 1.5 / 256.0), HALF + 2);
-        assert_eq!(snap(0.5 - 0.5 / 256.0), HALF);
-        assert_eq!(snap(3.25), 3 * ONE + ONE / 4);
+        assert_eq!(snap::<Portable>(0.5 + 0.5 / 256.0), HALF);
+        assert_eq!(snap::<Portable>(0.5 + 1.5 / 256.0), HALF + 2);
+        assert_eq!(snap::<Portable>(0.5 - 0.5 / 256.0), HALF);
+        assert_eq!(snap::<Portable>(3.25), 3 * ONE + ONE / 4);
     }
 }
