@@ -190,6 +190,7 @@ fn shade<V, FS>(
                 merge_srgb8(Srgb8Encoder::get(), state.blend, color, &mut px[i])
             }
             ColorTiles::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+            ColorTiles::None => {}
         }
     }
     stats.fragments_written += 1;

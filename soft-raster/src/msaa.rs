@@ -199,6 +199,7 @@ fn flush_4x<V: Affine, FS>(
             match &mut tile.color {
                 ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
                 ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+                ColorTileMut::None => {}
             }
         }
     }

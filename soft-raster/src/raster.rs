@@ -423,6 +423,7 @@ fn flush<V: Affine, FS>(
         match &mut tile.color {
             ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
             ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
+            ColorTileMut::None => {}
         }
     }
 }

@@ -14,7 +14,7 @@ use typed_math::{ClipPoint, ClipPointOf, Color, LinearRgba};
 
 use crate::backend::SoftError;
 use crate::pipeline::Rasterizer;
-use crate::state::{CullMode, PipelineState};
+use crate::state::{CullMode, Interpolation, PipelineState};
 use crate::target::{ColorFormat, TILE, Target};
 
 /// The depth pass's target and the maps it fills, kept between frames.
@@ -78,11 +78,15 @@ impl ShadowPass {
         let maps = self.maps.insert(maps);
         let target = match self.target.take() {
             Some(t) if t.width() == size => t,
-            _ => Target::new(size, size, ColorFormat::Rgba8Srgb)?,
+            _ => Target::new(size, size, ColorFormat::DepthOnly)?,
         };
         let target = self.target.insert(target);
+        // Depth only: the varyings are all zero, so flat interpolation
+        // gives the same values without interpolating twelve lanes per
+        // fragment.
         let state = PipelineState {
             cull: CullMode::None,
+            interpolation: Interpolation::Flat,
             ..PipelineState::default()
         };
         for (k, shadow) in frame.shadows[..count].iter().enumerate() {

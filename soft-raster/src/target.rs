@@ -23,12 +23,18 @@ pub enum ColorFormat {
     Rgba8Srgb,
     /// 32-bit float linear RGBA, like `Rgba32Float`.
     Rgba32Float,
+    /// No colour buffer: draws test and write depth only, as a depth pass
+    /// does (the CPU shadow maps). There is no colour to read: `color_at`
+    /// and `sample_color_at` are `None` and `to_image` is transparent
+    /// black.
+    DepthOnly,
 }
 
 #[derive(Clone, Debug)]
 pub(crate) enum ColorTiles {
     Srgb8(Vec<[u8; 4]>),
     Linear(Vec<[f32; 4]>),
+    None,
 }
 
 /// A colour + depth render target of `width × height` pixels, with 1 or 4
@@ -38,7 +44,8 @@ pub(crate) enum ColorTiles {
 /// pipeline's compare function.
 ///
 /// Memory: per sample, 4 bytes of colour (16 for
-/// [`ColorFormat::Rgba32Float`]) and 4 of depth, for the target rounded up
+/// [`ColorFormat::Rgba32Float`], none for [`ColorFormat::DepthOnly`]) and
+/// 4 of depth, for the target rounded up
 /// to whole [`TILE`]s; sides are at most
 /// [`MAX_IMAGE_SIDE`](shaders::image::MAX_IMAGE_SIDE), so at most
 /// 4 × 20 bytes per pixel of such a square. Allocation failure is
@@ -76,6 +83,7 @@ pub(crate) struct TileClear {
 enum ClearColor {
     Srgb8([u8; 4]),
     Linear([f32; 4]),
+    None,
 }
 
 /// A mutable view of one tile, handed to one rendering thread.
@@ -101,14 +109,11 @@ impl TileMut<'_> {
         let Some(clear) = self.pending.take() else {
             return;
         };
+        // `Target::clear` stores the colour in the target's own format.
         match (&mut self.color, clear.color) {
             (ColorTileMut::Srgb8(px), ClearColor::Srgb8(c)) => px.fill(c),
             (ColorTileMut::Linear(px), ClearColor::Linear(c)) => px.fill(c),
-            // `Target::clear` stores the colour in the target's own format.
-            (ColorTileMut::Srgb8(px), ClearColor::Linear(c)) => {
-                px.fill(encode_pixel(Color::<LinearRgba>::from_array(c)))
-            }
-            (ColorTileMut::Linear(px), ClearColor::Srgb8(_)) => px.fill([0.0; 4]),
+            _ => {}
         }
         self.depth.fill(clear.depth);
     }
@@ -117,6 +122,8 @@ impl TileMut<'_> {
 pub(crate) enum ColorTileMut<'a> {
     Srgb8(&'a mut [[u8; 4]]),
     Linear(&'a mut [[f32; 4]]),
+    /// A depth-only target: nothing to write.
+    None,
 }
 
 /// Index of pixel (x, y) within its tile.
@@ -192,11 +199,13 @@ impl Target {
         let color = match format {
             ColorFormat::Rgba8Srgb => ColorTiles::Srgb8(filled(n, [0; 4], width, height)?),
             ColorFormat::Rgba32Float => ColorTiles::Linear(filled(n, [0.0; 4], width, height)?),
+            ColorFormat::DepthOnly => ColorTiles::None,
         };
         let clear_value = TileClear {
             color: match color {
                 ColorTiles::Srgb8(_) => ClearColor::Srgb8([0; 4]),
                 ColorTiles::Linear(_) => ClearColor::Linear([0.0; 4]),
+                ColorTiles::None => ClearColor::None,
             },
             depth: 1.0,
         };
@@ -230,6 +239,7 @@ impl Target {
         match self.color {
             ColorTiles::Srgb8(_) => ColorFormat::Rgba8Srgb,
             ColorTiles::Linear(_) => ColorFormat::Rgba32Float,
+            ColorTiles::None => ColorFormat::DepthOnly,
         }
     }
     pub(crate) fn tiles_x(&self) -> u32 {
@@ -260,6 +270,7 @@ impl Target {
         let color = match &self.color {
             ColorTiles::Srgb8(_) => ClearColor::Srgb8(encode_pixel(color)),
             ColorTiles::Linear(_) => ClearColor::Linear(color.to_array()),
+            ColorTiles::None => ClearColor::None,
         };
         self.clear_value = TileClear { color, depth };
         self.stale.fill(true);
@@ -297,6 +308,7 @@ impl Target {
                     a as f32 / 255.0,
                 ],
                 ClearColor::Linear(c) => c,
+                ClearColor::None => [0.0; 4],
             };
         }
         match &self.color {
@@ -310,6 +322,7 @@ impl Target {
                 ]
             }
             ColorTiles::Linear(px) => px[i],
+            ColorTiles::None => [0.0; 4],
         }
     }
 
@@ -317,7 +330,7 @@ impl Target {
     /// target the resolved colour: the average of its samples in linear
     /// light), or `None` outside.
     pub fn color_at(&self, x: u32, y: u32) -> Option<Color<LinearRgba>> {
-        if x >= self.width || y >= self.height {
+        if x >= self.width || y >= self.height || matches!(self.color, ColorTiles::None) {
             return None;
         }
         let i = self.offset(x, y);
@@ -329,7 +342,8 @@ impl Target {
     /// The colour of sample `sample` of pixel (x, y) in linear light, or
     /// `None` outside the target or past its sample count.
     pub fn sample_color_at(&self, x: u32, y: u32, sample: u32) -> Option<Color<LinearRgba>> {
-        (x < self.width && y < self.height && sample < self.samples).then(|| {
+        let has_color = !matches!(self.color, ColorTiles::None);
+        (x < self.width && y < self.height && sample < self.samples && has_color).then(|| {
             Color::<LinearRgba>::from_array(self.stored_color(self.offset(x, y) + sample as usize))
         })
     }
@@ -377,13 +391,18 @@ impl Target {
                 bytes: (n as u64).saturating_mul(size_of::<Color<Srgba8>>() as u64),
             })?;
         let srgba = |[r, g, b, a]: [u8; 4]| Color::<Srgba8>::new(r, g, b, a);
+        if let ColorTiles::None = self.color {
+            // No colour buffer (see `ColorFormat::DepthOnly`).
+            pixels.resize(n, Color::<Srgba8>::TRANSPARENT);
+            return Image::from_pixels(width, height, pixels);
+        }
         if let (1, ColorTiles::Srgb8(px)) = (self.samples, &self.color) {
             // One sample, stored as the output bytes: copy each tile's row
             // runs (contiguous within a tile), no per-pixel dispatch. The
             // per-pixel path below was 2–3× slower here (perf, peers bench).
             let clear = match self.clear_value.color {
                 ClearColor::Srgb8(c) => c,
-                ClearColor::Linear(_) => [0; 4],
+                ClearColor::Linear(_) | ClearColor::None => [0; 4],
             };
             for y in 0..height {
                 for x0 in (0..width).step_by(TILE as usize) {
@@ -470,6 +489,13 @@ impl Target {
             ),
             ColorTiles::Linear(px) => split(
                 px.chunks_mut(per_tile).map(ColorTileMut::Linear),
+                &mut self.depth,
+                per_tile,
+                rect,
+                pending,
+            ),
+            ColorTiles::None => split(
+                core::iter::repeat_with(|| ColorTileMut::None),
                 &mut self.depth,
                 per_tile,
                 rect,

@@ -116,3 +116,17 @@ fn lines_draw_over_a_pending_clear() {
     assert_cleared(&t, 100, 90, [0, 0, 255, 255], 1.0);
     assert_cleared(&t, 5, 5, [0, 0, 255, 255], 1.0);
 }
+
+#[test]
+fn a_depth_only_target_keeps_depth_and_has_no_colour() {
+    let mut t = Target::new(W, H, ColorFormat::DepthOnly).unwrap();
+    assert_eq!(t.format(), ColorFormat::DepthOnly);
+    t.clear(blue(), 0.75);
+    draw_triangle(&mut t);
+    assert_eq!(t.depth_at(5, 5), Some(0.5));
+    assert_eq!(t.depth_at(130, 100), Some(0.75));
+    assert_eq!(t.color_at(5, 5), None);
+    assert_eq!(t.sample_color_at(5, 5, 0), None);
+    let image = t.to_image().unwrap();
+    assert!(image.pixels().iter().all(|p| p.to_array() == [0, 0, 0, 0]));
+}
