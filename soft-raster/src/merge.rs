@@ -25,16 +25,16 @@ const START_LEN: usize = (1.0f32.to_bits() >> START_SHIFT) as usize + 1;
 /// the code of any value in bucket `b` is `START[b]` or `START[b] + 1`:
 /// buckets are narrower than the spacing of the thresholds (checked when
 /// the table is built).
-static START: LazyLock<Box<[u8]>> = LazyLock::new(|| {
+static START: LazyLock<Box<[u8; START_LEN]>> = LazyLock::new(|| {
     let count = |v: f32| THRESHOLDS.partition_point(|&t| t <= v);
-    (0..START_LEN)
-        .map(|b| {
-            let lowest = f32::from_bits((b as u32) << START_SHIFT);
-            let highest = f32::from_bits((((b as u32) + 1) << START_SHIFT) - 1);
-            assert!(count(highest) <= count(lowest) + 1, "bucket {b}");
-            count(lowest) as u8
-        })
-        .collect()
+    let mut start = Box::new([0u8; START_LEN]);
+    for (b, s) in start.iter_mut().enumerate() {
+        let lowest = f32::from_bits((b as u32) << START_SHIFT);
+        let highest = f32::from_bits((((b as u32) + 1) << START_SHIFT) - 1);
+        assert!(count(highest) <= count(lowest) + 1, "bucket {b}");
+        *s = count(lowest) as u8;
+    }
+    start
 });
 
 /// The thresholds followed by +∞, so that a code of 255 can be looked up.
@@ -46,7 +46,7 @@ static PADDED: LazyLock<[f32; 256]> =
 #[derive(Clone, Copy)]
 pub(crate) struct Srgb8Encoder {
     thresholds: &'static [f32; 256],
-    start: &'static [u8],
+    start: &'static [u8; START_LEN],
 }
 
 impl Srgb8Encoder {
@@ -74,6 +74,16 @@ impl Srgb8Encoder {
         }
         let code = self.start[bucket];
         code + u8::from(self.thresholds[code as usize] <= linear)
+    }
+
+    /// [`encode`](Self::encode) of a value in `[+0, 1]` (clamped, not NaN):
+    /// the same code without the range tests.
+    #[inline(always)]
+    fn encode_unit(self, linear: f32) -> u8 {
+        // 1.0 is the last bucket, whose code is 255 with +∞ after it.
+        let bucket = ((linear.to_bits() >> START_SHIFT) as usize).min(START_LEN - 1);
+        let code = self.start[bucket];
+        code.saturating_add(u8::from(self.thresholds[code as usize] <= linear))
     }
 }
 
@@ -128,6 +138,21 @@ pub(crate) fn merge_srgb8(
     src: Color<LinearRgba>,
     dst: &mut [u8; 4],
 ) {
+    if mode == Blend::Replace {
+        // The common case, branch-free: clamp in SIMD lanes (`max` with 0
+        // first maps NaN to +0, and −0 to +0, whose codes are those of the
+        // scalar clamp below), then table lookups.
+        let c = glam::Vec4::from_array(src.to_array())
+            .max(glam::Vec4::ZERO)
+            .min(glam::Vec4::ONE);
+        *dst = [
+            enc.encode_unit(c.x),
+            enc.encode_unit(c.y),
+            enc.encode_unit(c.z),
+            (c.w * 255.0 + 0.5) as u8,
+        ];
+        return;
+    }
     let src = src
         .to_array()
         .map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
@@ -214,6 +239,46 @@ mod tests {
             -1e-30,
         ] {
             check(v);
+        }
+    }
+
+    #[test]
+    fn replacing_gives_the_codes_of_the_clamped_encoders() {
+        let enc = Srgb8Encoder::get();
+        let values = [
+            f32::NAN,
+            -f32::NAN,
+            f32::NEG_INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-40,
+            THRESHOLDS[0],
+            THRESHOLDS[127],
+            0.5,
+            THRESHOLDS[254],
+            0.999_999_9,
+            1.0,
+            1.000_000_1,
+            3.0,
+            f32::INFINITY,
+        ];
+        for &v in &values {
+            for &a in &values {
+                let mut px = [9u8; 4];
+                merge_srgb8(
+                    enc,
+                    Blend::Replace,
+                    Color::<LinearRgba>::new(v, v, v, a),
+                    &mut px,
+                );
+                let code = encode_srgb8(v);
+                assert_eq!(
+                    px,
+                    [code, code, code, encode_unorm8(a)],
+                    "at {v:e}, alpha {a:e}"
+                );
+            }
         }
     }
 
