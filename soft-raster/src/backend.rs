@@ -182,7 +182,9 @@ impl SoftBackend {
                 stats.accumulate(&s);
                 continue;
             }
-            let s = self.raster.draw_batched(
+            // Programs never discard on the CPU: their fragments share
+            // batches across triangles.
+            let s = self.raster.draw_batched_no_discard(
                 target,
                 &state,
                 &vertices,
@@ -198,8 +200,7 @@ impl SoftBackend {
                         inputs,
                         varyings,
                         out,
-                    );
-                    0
+                    )
                 },
             )?;
             stats.accumulate(&s);

@@ -181,7 +181,7 @@ fn flush_4x<V: Affine, FS>(
     FS: BatchShader<V>,
 {
     let batch = &mut b.batch;
-    let (n, discard) = shade_batch(batch, t, interp, state, fs, counts);
+    let (n, discard) = shade_batch(batch, interp.map(|i| (t, i)), state, fs, counts);
     for k in 0..n {
         if discard >> k & 1 != 0 {
             continue;

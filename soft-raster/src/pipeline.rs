@@ -14,8 +14,8 @@ use crate::dispatch;
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::msaa::rasterize_in_tile_4x;
-use crate::quad::{BatchShader, Plain, WithQuads};
-use crate::raster::{DiscardMask, Fragment, TileCounts, rasterize_in_tile};
+use crate::quad::{BatchShader, NoDiscard, Plain, WithQuads};
+use crate::raster::{DiscardMask, Fragment, TileCounts, finish_tile, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
@@ -284,6 +284,65 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
     }
 
     /// [`draw_batched`](Rasterizer::draw_batched) for a fragment shader that
+    /// never discards (`fragment_shader(inputs, varyings, colors)` returns
+    /// nothing): the same image as `draw_batched` with a shader that
+    /// returns 0, faster for small triangles. Depth is written at the
+    /// depth test, so one batch collects the fragments of several
+    /// triangles and the shader is called once per up to
+    /// [`MAX_BATCH`](crate::MAX_BATCH) fragments, not at least once per
+    /// triangle and tile. [`SoftBackend`](crate::SoftBackend) draws its
+    /// programs through it.
+    ///
+    /// ```
+    /// use soft_raster::{ColorFormat, PipelineState, Rasterizer, Target};
+    /// use typed_math::{ClipPoint, Color, LinearRgba, linear_rgba};
+    ///
+    /// let mut target = Target::new(8, 8, ColorFormat::Rgba8Srgb).unwrap();
+    /// let quad = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+    ///     .map(|(x, y)| ClipPoint::new(x, y, 0.5, 1.0));
+    /// let green = linear_rgba(0.0, 1.0, 0.0, 1.0);
+    /// let stats = Rasterizer::<Color<LinearRgba>>::new()
+    ///     .draw_batched_no_discard(
+    ///         &mut target,
+    ///         &PipelineState::default(),
+    ///         &quad,
+    ///         &[0, 1, 2, 0, 2, 3],
+    ///         |batch: &[ClipPoint], out: &mut Vec<(ClipPoint, Color<LinearRgba>)>| {
+    ///             out.extend(batch.iter().map(|&p| (p, green)))
+    ///         },
+    ///         |_inputs, varyings, colors: &mut [Color<LinearRgba>]| {
+    ///             colors.copy_from_slice(varyings)
+    ///         },
+    ///     )
+    ///     .unwrap();
+    /// assert_eq!(stats.fragments_written, 64);
+    /// assert_eq!(target.depth_at(3, 3), Some(0.5));
+    /// ```
+    pub fn draw_batched_no_discard<I, VS, FS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+        fragment_shader: FS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
+        FS: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]) + Sync + Send,
+    {
+        self.draw_batched_with(
+            target,
+            state,
+            vertices,
+            indices,
+            vertex_shader,
+            NoDiscard(fragment_shader),
+        )
+    }
+
+    /// [`draw_batched`](Rasterizer::draw_batched) for a fragment shader that
     /// needs derivatives: `fragment_shader(inputs, varyings, quads, colors)`
     /// also gets `quads[i]`, the top-left, top-right and bottom-left pixels
     /// of fragment `i`'s 2 × 2 quad (`(x & !1, y & !1)` and its right and
@@ -512,13 +571,26 @@ where
     let chunks = &chunks[..n_chunks];
     let enc = Srgb8Encoder::get();
     let counts = if ctx.samples == 1 {
-        raster_tiles(target, chunks, shaded, |t, v, tile, counts, batch| {
-            rasterize_in_tile(t, v, tile, state, fs, enc, counts, batch)
-        })
+        raster_tiles(
+            target,
+            chunks,
+            shaded,
+            |t, v, tile, counts, batch| {
+                rasterize_in_tile(t, v, tile, state, fs, enc, counts, batch)
+            },
+            |tile, counts, batch| finish_tile(tile, state, fs, enc, counts, batch),
+        )
     } else {
-        raster_tiles(target, chunks, shaded, |t, v, tile, counts, batch| {
-            rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
-        })
+        // The four-sample path flushes every triangle's batch itself.
+        raster_tiles(
+            target,
+            chunks,
+            shaded,
+            |t, v, tile, counts, batch| {
+                rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
+            },
+            |_, _, _| {},
+        )
     };
 
     let mut stats = Stats {
@@ -535,18 +607,21 @@ where
 }
 
 /// Runs `raster` over every tile in parallel, for each tile on its
-/// binned triangles in submission order with one batch (`B`) per tile, and
-/// sums the tiles' counters.
-fn raster_tiles<V, B, R>(
+/// binned triangles in submission order with one batch (`B`) per tile,
+/// then `finish` on what the batch still holds, and sums the tiles'
+/// counters.
+fn raster_tiles<V, B, R, F>(
     target: &mut Target,
     chunks: &[Chunk<V>],
     shaded: &[ClipVertex<V>],
     raster: R,
+    finish: F,
 ) -> TileCounts
 where
     V: Affine + Send + Sync,
     B: Send,
     R: Fn(&TriSetup, [&V; 3], &mut TileMut<'_>, &mut TileCounts, &mut Option<B>) + Sync,
+    F: Fn(&mut TileMut<'_>, &mut TileCounts, &mut Option<B>) + Sync,
 {
     target
         .tiles_mut()
@@ -571,6 +646,7 @@ where
                     raster(setup, v, &mut tile, &mut counts, &mut batch);
                 }
             }
+            finish(&mut tile, &mut counts, &mut batch);
             counts
         })
         .reduce(TileCounts::default, |a, b| TileCounts {

@@ -20,6 +20,12 @@ pub(crate) trait BatchShader<V> {
     /// Whether `shade` needs the quad neighbours (a constant per type, so
     /// the rasterizer's test folds away).
     fn wants_quads(&self) -> bool;
+    /// Whether `shade` may discard fragments (a constant per type). One
+    /// that never does lets the rasterizer write depth at the depth test
+    /// and collect the fragments of several triangles in one batch.
+    fn may_discard(&self) -> bool {
+        true
+    }
     fn shade(
         &self,
         inputs: &[FragmentInput],
@@ -49,6 +55,34 @@ where
         out: &mut [Color<LinearRgba>],
     ) -> DiscardMask {
         (self.0)(inputs, varyings, out)
+    }
+}
+
+/// A batch shader that keeps every fragment (`draw_batched_no_discard`).
+pub(crate) struct NoDiscard<F>(pub F);
+
+impl<V, F> BatchShader<V> for NoDiscard<F>
+where
+    F: Fn(&[FragmentInput], &[V], &mut [Color<LinearRgba>]),
+{
+    #[inline(always)]
+    fn wants_quads(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn may_discard(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn shade(
+        &self,
+        inputs: &[FragmentInput],
+        varyings: &[V],
+        _quads: &[QuadNeighbours<V>],
+        out: &mut [Color<LinearRgba>],
+    ) -> DiscardMask {
+        (self.0)(inputs, varyings, out);
+        0
     }
 }
 

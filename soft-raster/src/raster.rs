@@ -90,6 +90,15 @@ pub(crate) struct TileCounts {
 
 /// Rasterizes `t` (vertex varyings `v`) into `tile`, shading through
 /// `batch` (created at the first covered pixel of the tile).
+///
+/// A shader that may discard gets the batch flushed at the end of the
+/// triangle (depth is written at the merge, for the fragments it keeps).
+/// One that never discards gets depth written at the depth test instead,
+/// and the batch goes on with the tile's next triangles until it is full
+/// or the tile ends ([`finish_tile`]): a later triangle's depth test then
+/// sees the earlier one's depth, as if merged in order, and colours still
+/// merge in submission order, so the image is the same, while tiny
+/// triangles no longer cost a shader call each.
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(crate) fn rasterize_in_tile<V, FS>(
@@ -112,6 +121,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     if x0 > x1 || y0 > y1 {
         return;
     }
+    let early_depth = !fs.may_discard();
     // Per-triangle constants of the interpolation, computed at the first
     // covered pixel (many small triangles cover none).
     let mut interp: Option<Interp<V>> = None;
@@ -140,7 +150,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 if (e[0] + ed.bias[0]) | (e[1] + ed.bias[1]) | (e[2] + ed.bias[2]) >= 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
                     let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
-                    test_pixel(t, interp, tile, state, batch, x, y, e);
+                    test_pixel(t, interp, tile, state, batch, x, y, e, early_depth);
                 }
                 e[0] += step[0];
                 e[1] += step[1];
@@ -201,6 +211,13 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
             let mut pass = depth_test4(state, depth, stored);
+            if early_depth && state.depth_write {
+                for (k, d) in tile.depth[i..i + 4].iter_mut().enumerate() {
+                    if pass >> k & 1 != 0 {
+                        *d = depth[k];
+                    }
+                }
+            }
             while pass != 0 {
                 let k = pass.trailing_zeros() as usize;
                 pass &= pass - 1;
@@ -213,15 +230,39 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             x += 4;
         }
         while x <= last {
-            test_pixel(t, interp, tile, state, batch, x, y, e);
+            test_pixel(t, interp, tile, state, batch, x, y, e, early_depth);
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
             x += 1;
         }
     }
-    if let Some(batch) = batch {
+    if !early_depth && let Some(batch) = batch {
         flush(batch, t, interp.as_ref(), tile, state, fs, enc, counts);
+    }
+}
+
+/// Shades and merges what the tile's batch still holds once its last
+/// triangle is rasterized (fragments of a shader that never discards wait
+/// there for the next triangles).
+#[inline]
+pub(crate) fn finish_tile<V, FS>(
+    tile: &mut TileMut<'_>,
+    state: &PipelineState,
+    fs: &FS,
+    enc: Srgb8Encoder,
+    counts: &mut TileCounts,
+    batch: &mut Option<Batch<V>>,
+) where
+    V: Affine,
+    FS: BatchShader<V>,
+{
+    if let Some(b) = batch
+        && b.len > 0
+    {
+        // Such a shader wants no quads: no triangle is needed.
+        let (n, discard) = shade_batch(b, None, state, fs, counts);
+        merge_batch(b, n, discard, tile, state, fs, enc);
     }
 }
 
@@ -279,12 +320,13 @@ impl<V: Affine> Interp<V> {
 fn test_pixel<V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
-    tile: &TileMut<'_>,
+    tile: &mut TileMut<'_>,
     state: &PipelineState,
     batch: &mut Batch<V>,
     x: u32,
     y: u32,
     e: [i64; 3],
+    early_depth: bool,
 ) {
     // Screen-space barycentrics from the exact edge values; the third from
     // its own edge value, not 1 − l1 − l2, so it is never negative inside.
@@ -294,8 +336,12 @@ fn test_pixel<V: Affine>(
         e[2] as f32 * t.inv_area,
     ];
     let depth = t.depth.at(x as f32, y as f32).clamp(0.0, 1.0);
-    if !state.depth_compare.passes(depth, tile.depth[in_tile(x, y)]) {
+    let stored = &mut tile.depth[in_tile(x, y)];
+    if !state.depth_compare.passes(depth, *stored) {
         return;
+    }
+    if early_depth && state.depth_write {
+        *stored = depth;
     }
     push_fragment(t, interp, state, batch, x, y, l, depth);
 }
@@ -358,8 +404,7 @@ pub(crate) fn interpolate<V: Affine>(
 #[inline(always)]
 pub(crate) fn shade_batch<V: Affine, FS: BatchShader<V>>(
     batch: &mut Batch<V>,
-    t: &TriSetup,
-    interp: Option<&Interp<V>>,
+    triangle: Option<(&TriSetup, &Interp<V>)>,
     state: &PipelineState,
     fs: &FS,
     counts: &mut TileCounts,
@@ -371,7 +416,7 @@ pub(crate) fn shade_batch<V: Affine, FS: BatchShader<V>>(
     batch.len = 0;
     batch.quads.clear();
     if fs.wants_quads()
-        && let Some(interp) = interp
+        && let Some((t, interp)) = triangle
     {
         for input in &batch.inputs[..n] {
             let (x, y) = (input.position.x() as u32, input.position.y() as u32);
@@ -410,13 +455,30 @@ fn flush<V: Affine, FS>(
 ) where
     FS: BatchShader<V>,
 {
-    let (n, discard) = shade_batch(batch, t, interp, state, fs, counts);
+    let (n, discard) = shade_batch(batch, interp.map(|i| (t, i)), state, fs, counts);
+    merge_batch(batch, n, discard, tile, state, fs, enc);
+}
+
+/// Merges the first `n` fragments of a shaded batch that `discard` keeps
+/// into the tile, in order: depth (unless the shader never discards, whose
+/// depth was written at the test), then colour.
+#[inline(always)]
+fn merge_batch<V, FS: BatchShader<V>>(
+    batch: &Batch<V>,
+    n: usize,
+    discard: DiscardMask,
+    tile: &mut TileMut<'_>,
+    state: &PipelineState,
+    fs: &FS,
+    enc: Srgb8Encoder,
+) {
+    let write_depth = state.depth_write && fs.may_discard();
     for k in 0..n {
         if discard >> k & 1 != 0 {
             continue;
         }
         let i = batch.index[k] as usize;
-        if state.depth_write {
+        if write_depth {
             tile.depth[i] = batch.inputs[k].depth;
         }
         let color = batch.colors[k];

@@ -97,7 +97,7 @@ impl ShadowPass {
                     .entry(instance.mesh.id())
                     .or_insert_with(|| Arc::new(instance.mesh.vertices()))
                     .clone();
-                raster.draw_batched(
+                raster.draw_batched_no_discard(
                     target,
                     &state,
                     &verts,
@@ -108,10 +108,7 @@ impl ShadowPass {
                             (rasterizer_clip(clip), VaryingBlock::ZERO)
                         }))
                     },
-                    |_, _, out| {
-                        out.fill(Color::<LinearRgba>::TRANSPARENT);
-                        0
-                    },
+                    |_, _, out| out.fill(Color::<LinearRgba>::TRANSPARENT),
                 )?;
             }
             let layer = maps.layer_mut(k).expect("allocated for `count` layers");
