@@ -100,30 +100,45 @@ impl<F> Dir3<F> {
     /// assert_eq!(Dir3::<World>::new(Vec3::new(0.0, -1e30, 0.0)), Some(Dir3::NEG_Y));
     /// assert_eq!(Dir3::<World>::new(Vec3::new(f32::NAN, 1.0, 0.0)), None);
     /// ```
+    ///
+    /// Where the squared length is a normal `f32` (a length between about
+    /// 1.1·10⁻¹⁹ and 1.8·10¹⁹), the result is glam's `try_normalize`, bit
+    /// for bit. Otherwise `v` is first scaled by
+    /// a power of two (2¹²⁶ or 2⁻¹²⁶, exact), which brings the squared
+    /// length back into range.
+    ///
+    /// Cost: in scalar code the common case is glam's instruction sequence
+    /// behind one well-predicted branch (the rescale is inline, marked
+    /// `cold_path`). A loop that LLVM vectorizes computes the rescale for
+    /// every lane and selects, about 1.5× glam's vectorized `try_normalize`
+    /// (`benches/zero_cost.rs`, see BENCHMARKS.md).
     #[inline]
     pub fn new(v: Vec3<F>) -> Option<Self> {
-        // What glam's `try_normalize` computes, but only where the squared
-        // length is a normal number: a subnormal one has lost precision.
-        let len2 = v.0.length_squared();
-        if (f32::MIN_POSITIVE..f32::INFINITY).contains(&len2) {
-            return Some(Self(v.0 * (1.0 / crate::math::sqrt(len2)), PhantomData));
+        let v = v.0;
+        let len2 = v.length_squared();
+        let (w, l) = if (f32::MIN_POSITIVE..f32::INFINITY).contains(&len2) {
+            (v, len2)
+        } else {
+            // Inline rather than a `#[cold]` call: a call keeps LLVM from
+            // vectorizing a loop over `new`. Every factor is 1 for a lane in
+            // range, so a vectorized loop that computes this for all lanes
+            // makes no subnormals (which cost a microcode assist each).
+            core::hint::cold_path();
+            let s = if len2 < f32::MIN_POSITIVE {
+                TWO_POW_126
+            } else if len2 == f32::INFINITY {
+                1.0 / TWO_POW_126
+            } else {
+                1.0
+            };
+            let w = v * s;
+            (w, w.length_squared())
+        };
+        if (f32::MIN_POSITIVE..f32::INFINITY).contains(&l) {
+            Some(Self(w * (1.0 / crate::math::sqrt(l)), PhantomData))
+        } else {
+            None
         }
-        Self::new_rescaled(v.0)
-    }
-    /// The slow path of [`new`](Self::new): the squared length was zero,
-    /// subnormal or not finite, so divide by the largest magnitude first
-    /// (scaling to `[1, √3]`) and normalize again.
-    #[cold]
-    fn new_rescaled(v: glam::Vec3) -> Option<Self> {
-        let m = v.abs().max_element();
-        if !(v.is_finite() && m > 0.0) {
-            return None;
-        }
-        let v = v / m;
-        Some(Self(
-            v * (1.0 / crate::math::sqrt(v.length_squared())),
-            PhantomData,
-        ))
     }
     /// Wraps a vector the caller knows to be unit length (checked in debug
     /// builds).
@@ -251,6 +266,10 @@ impl<F> core::ops::Mul<f32> for Dir3<F> {
         Vec3::from_glam(self.0 * s)
     }
 }
+
+/// 2¹²⁶: scales a vector whose squared length underflows (its inverse, one
+/// whose squared length overflows) exactly, since it is a power of two.
+const TWO_POW_126: f32 = f32::from_bits((127 + 126) << 23);
 
 /// `v` pulled back to unit length by one Newton step of `1/√(v·v)`: for a
 /// `v` already within rounding of unit length (the output of a rotation or

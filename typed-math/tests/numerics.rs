@@ -126,6 +126,57 @@ fn dir3_normalizes_every_finite_nonzero_vector() {
     assert_eq!(Dir3::<World>::new(Vec3::new(f32::NAN, 1e-40, 0.0)), None);
 }
 
+#[test]
+fn dir3_normalizes_mixed_magnitudes() {
+    let tiny = f32::from_bits(1);
+    // Overflowing squared length with a subnormal and an ordinary component.
+    let d = Dir3::<World>::new(Vec3::new(f32::MAX, tiny, 1.0)).unwrap();
+    assert_eq!(d.x(), 1.0);
+    assert_eq!(d.y(), 0.0);
+    assert!((d.z() - 1.0 / f32::MAX).abs() <= 1e-45, "{d:?}");
+    // Underflowing squared length, components 2¹²⁶ apart in size.
+    let d = Dir3::<World>::new(Vec3::new(-1e-20, 1e-40, tiny)).unwrap();
+    assert_eq!(d.x(), -1.0);
+    assert!((d.y() - 1e-20).abs() < 1e-25, "{d:?}");
+    // Just outside the normal range on either side.
+    for v in [
+        Vec3::new(1.8e19, 1.8e19, 0.0),
+        Vec3::new(6e-20, -6e-20, 6e-20),
+    ] {
+        let d = Dir3::<World>::new(v).unwrap();
+        assert!((d.to_vec().length() - 1.0).abs() < 1e-6, "{v:?}");
+    }
+    // Every subnormal magnitude along one axis gives exactly that axis.
+    for bits in [1, 2, 3, 0x7f_ffff, 0x40_0001] {
+        let v = Vec3::<World>::new(0.0, -f32::from_bits(bits), 0.0);
+        assert_eq!(Dir3::new(v), Some(Dir3::NEG_Y), "{v:?}");
+    }
+    assert_eq!(
+        Dir3::<World>::new(Vec3::new(f32::INFINITY, f32::NAN, 0.0)),
+        None
+    );
+    assert_eq!(
+        Dir3::<World>::new(Vec3::new(-f32::INFINITY, 1e-40, 0.0)),
+        None
+    );
+}
+
+proptest! {
+    /// Wherever glam's squared length is a normal number, `Dir3::new` is
+    /// glam's `try_normalize` bit for bit (the rescale never runs there).
+    #[test]
+    fn dir3_is_glam_try_normalize_where_the_squared_length_is_normal(
+        bits in prop::array::uniform3(any::<u32>()),
+    ) {
+        let v = glam::Vec3::from(bits.map(f32::from_bits));
+        let len2 = v.length_squared();
+        prop_assume!((f32::MIN_POSITIVE..f32::INFINITY).contains(&len2));
+        let ours = Dir3::<World>::from_glam(v).unwrap().to_glam().to_array();
+        let glam = v.try_normalize().unwrap().to_array();
+        prop_assert_eq!(ours.map(f32::to_bits), glam.map(f32::to_bits), "{:?}", v);
+    }
+}
+
 proptest! {
     #[test]
     fn dir3_is_unit_at_every_scale(
