@@ -103,15 +103,15 @@ impl<F> Dir3<F> {
     ///
     /// Where the squared length is a normal `f32` (a length between about
     /// 1.1·10⁻¹⁹ and 1.8·10¹⁹), the result is glam's `try_normalize`, bit
-    /// for bit. Otherwise `v` is first scaled by
-    /// a power of two (2¹²⁶ or 2⁻¹²⁶, exact), which brings the squared
-    /// length back into range.
+    /// for bit. Otherwise `v` is first scaled by 2¹²⁶ or 2⁻¹²⁶ (exact: a
+    /// power of two), which brings the squared length back into range.
     ///
     /// Cost: in scalar code the common case is glam's instruction sequence
     /// behind one well-predicted branch (the rescale is inline, marked
-    /// `cold_path`). A loop that LLVM vectorizes computes the rescale for
-    /// every lane and selects, about 1.5× glam's vectorized `try_normalize`
-    /// (`benches/zero_cost.rs`, see BENCHMARKS.md).
+    /// `cold_path`). In a loop that LLVM vectorizes, every lane also
+    /// computes the rescale and a select picks the result: about 1.3–1.5×
+    /// glam's vectorized `try_normalize` (`benches/zero_cost.rs`; see
+    /// BENCHMARKS.md for the forms that were measured and why this one).
     #[inline]
     pub fn new(v: Vec3<F>) -> Option<Self> {
         let v = v.0;
@@ -134,7 +134,11 @@ impl<F> Dir3<F> {
             let w = v * s;
             (w, w.length_squared())
         };
-        if (f32::MIN_POSITIVE..f32::INFINITY).contains(&l) {
+        // The same range test as above, written as one unsigned compare of
+        // the bits: LLVM's class test takes seven vector instructions, this
+        // three. (For the first test the integer form measured 2.5% slower in
+        // the scalar Whitted bench, so that one stays glam's spelling.)
+        if is_normal_positive(l) {
             Some(Self(w * (1.0 / crate::math::sqrt(l)), PhantomData))
         } else {
             None
@@ -270,6 +274,13 @@ impl<F> core::ops::Mul<f32> for Dir3<F> {
 /// 2¹²⁶: scales a vector whose squared length underflows (its inverse, one
 /// whose squared length overflows) exactly, since it is a power of two.
 const TWO_POW_126: f32 = f32::from_bits((127 + 126) << 23);
+
+/// `x` in `[f32::MIN_POSITIVE, ∞)`, as one unsigned compare of the bits.
+#[inline(always)]
+fn is_normal_positive(x: f32) -> bool {
+    const MIN: u32 = f32::MIN_POSITIVE.to_bits();
+    x.to_bits().wrapping_sub(MIN) < f32::INFINITY.to_bits() - MIN
+}
 
 /// `v` pulled back to unit length by one Newton step of `1/√(v·v)`: for a
 /// `v` already within rounding of unit length (the output of a rotation or
