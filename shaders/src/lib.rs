@@ -54,6 +54,7 @@ pub use shader_macros::shader;
 pub use typed_math;
 
 pub mod backend;
+pub mod cpu;
 pub mod cubemap;
 pub mod derivatives;
 pub mod error;

@@ -10,7 +10,7 @@
 //! of the triangle's clamped bounding box ([`DepthPlane::exact`]).
 
 use crate::target::TILE;
-use crate::viewport::{fma, fma4, rounds_once};
+use shaders::cpu::{fma, fma4, rounds_once};
 
 /// `z(x, y) = fma(dzdy, y − oy, fma(dzdx, x − ox, a0))`, with `(x, y)` on
 /// the setup's grid: pixel centres for one sample per pixel (pixel `i` at

@@ -19,7 +19,6 @@
 pub mod backend;
 mod clip;
 mod depth_plane;
-mod dispatch;
 mod error;
 mod line;
 mod merge;

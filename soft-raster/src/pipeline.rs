@@ -10,7 +10,6 @@ use shaders::FragmentInput;
 use typed_math::{Affine, ClipPoint, Color, LinearRgba};
 
 use crate::clip::{ClipVertex, clip_polygon, outcode};
-use crate::dispatch;
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::msaa::rasterize_in_tile_4x;
@@ -20,7 +19,9 @@ use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_proje
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
 use crate::target::{TILE, Target, TileMut};
-use crate::viewport::{Arithmetic, Portable, Viewport};
+use crate::viewport::Viewport;
+use shaders::cpu as dispatch;
+use shaders::cpu::{Arithmetic, Portable};
 
 /// Triangles per setup task; the number of tasks is independent of the
 /// triangle count only up to [`MAX_CHUNKS`].
@@ -702,7 +703,7 @@ impl VertexInfo {
 }
 
 /// The per-vertex half of setup over a batch of shaded vertices, with the
-/// fastest exact arithmetic of the CPU (see [`dispatch`]).
+/// fastest exact arithmetic of the CPU (see [`shaders::cpu`]).
 struct ProjectVertices<'a, V> {
     shaded: &'a [ClipVertex<V>],
     info: &'a mut [VertexInfo],

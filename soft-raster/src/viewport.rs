@@ -13,86 +13,10 @@
 //!
 //! Vulkan allows other roundings; matching these makes coverage identical.
 
+use shaders::cpu::{Arithmetic, Portable};
 use typed_math::ClipPoint;
 
 use crate::setup::{HALF, ONE, Projected};
-
-/// `a · b + c` with one rounding (IEEE fused multiply-add).
-///
-/// With the `fma` target feature this is the instruction. Without it (the
-/// x86-64 baseline), the exact product of two f32 fits an f64, so
-/// `a · b + c` in f64 rounds once to f64; rounding that to f32 is the
-/// correctly rounded result unless the f64 value lies exactly on an f32
-/// rounding midpoint (then the first rounding may have decided the tie) or
-/// outside the normal f32 range: those rare inputs take `f32::mul_add`
-/// (a library call).
-#[inline(always)]
-pub(crate) fn fma(a: f32, b: f32, c: f32) -> f32 {
-    #[cfg(target_feature = "fma")]
-    {
-        a.mul_add(b, c)
-    }
-    #[cfg(not(target_feature = "fma"))]
-    {
-        let s = f64::from(a) * f64::from(b) + f64::from(c);
-        if rounds_once(s) {
-            s as f32
-        } else {
-            a.mul_add(b, c)
-        }
-    }
-}
-
-/// Whether rounding the f64 `s` (the f64 rounding of an exact `a · b + c`
-/// of f32 values) to f32 gives the correctly rounded f32 of the exact
-/// value: `s` is zero or in the normal f32 range and not an f32 rounding
-/// midpoint (the low 29 of f64's 52 fraction bits are those f32 drops: a
-/// midpoint has only the top one of them set).
-#[inline(always)]
-pub(crate) fn rounds_once(s: f64) -> bool {
-    let m = s.abs();
-    let midpoint = (s.to_bits() as u32) & 0x1FFF_FFFF == 0x1000_0000;
-    let normal = m >= f64::from(f32::MIN_POSITIVE) && m <= f64::from(f32::MAX);
-    (normal | (m == 0.0)) & !midpoint
-}
-
-/// [`fma`] on four lanes.
-#[inline(always)]
-pub(crate) fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4 {
-    #[cfg(target_feature = "fma")]
-    {
-        a.mul_add(b, c)
-    }
-    #[cfg(not(target_feature = "fma"))]
-    {
-        // Lane-wise in f64 with one check for all four (the compiler
-        // vectorizes this); the rare lanes that cannot tell take `fma`.
-        let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
-        let s: [f64; 4] =
-            core::array::from_fn(|k| f64::from(a[k]) * f64::from(b[k]) + f64::from(c[k]));
-        if s.iter().fold(true, |ok, &s| ok & rounds_once(s)) {
-            glam::Vec4::from_array(s.map(|s| s as f32))
-        } else {
-            glam::Vec4::from_array(core::array::from_fn(|k| fma(a[k], b[k], c[k])))
-        }
-    }
-}
-
-/// `x` rounded to the nearest integer, ties to even (as SSE `cvtps2dq` in
-/// the default rounding mode), for finite `x` below 2^62 in magnitude;
-/// without the `roundevenf` library call baseline x86-64 compiles
-/// `round_ties_even` to. `x − trunc(x)` is exact in f32.
-#[inline(always)]
-pub(crate) fn round_ties_even_to_i64(x: f32) -> i64 {
-    let t = x as i64;
-    let frac = x - t as f32;
-    let odd = t & 1 != 0;
-    // Branch-free: the fraction is unpredictable.
-    let up = (frac > 0.5) | ((frac == 0.5) & odd);
-    let down = (frac < -0.5) | ((frac == -0.5) & odd);
-    t.saturating_add(i64::from(up))
-        .saturating_sub(i64::from(down))
-}
 
 /// The fixed-point coordinate of a screen coordinate `s` in pixels, in the
 /// rasterizer's convention (pixel centre `i + 0.5` at `i · ONE + HALF`):
@@ -101,51 +25,6 @@ pub(crate) fn round_ties_even_to_i64(x: f32) -> i64 {
 #[inline(always)]
 pub(crate) fn snap<A: Arithmetic>(s: f32) -> i64 {
     A::round_ties_even((s - 0.5) * ONE as f32) + HALF
-}
-
-/// How the viewport's fused multiply-add and the snap's rounding are
-/// computed. Every implementation gives the same bits (both operations are
-/// exactly specified); they differ in speed only. The fast one is used
-/// inside code compiled for the CPU features it needs, which
-/// [`crate::dispatch`] selects at run time.
-pub(crate) trait Arithmetic {
-    /// `a · b + c` rounded once.
-    fn fma(a: f32, b: f32, c: f32) -> f32;
-    /// `x` rounded to the nearest integer, ties to even (finite `x`, below
-    /// 2^62 in magnitude).
-    fn round_ties_even(x: f32) -> i64;
-}
-
-/// The x86-64 baseline (SSE2): [`fma`] in f64 and the branch-free rounding
-/// of [`round_ties_even_to_i64`]. Vertices cost about 150 instructions in
-/// these two (callgrind, 500k-triangle sphere).
-pub(crate) struct Portable;
-
-impl Arithmetic for Portable {
-    #[inline(always)]
-    fn fma(a: f32, b: f32, c: f32) -> f32 {
-        fma(a, b, c)
-    }
-    #[inline(always)]
-    fn round_ties_even(x: f32) -> i64 {
-        round_ties_even_to_i64(x)
-    }
-}
-
-/// One `vfmadd` and one `roundss` instruction, in code compiled with the
-/// `fma` and `sse4.1` target features (elsewhere these are library calls:
-/// correct, but slow).
-pub(crate) struct FmaSse41;
-
-impl Arithmetic for FmaSse41 {
-    #[inline(always)]
-    fn fma(a: f32, b: f32, c: f32) -> f32 {
-        a.mul_add(b, c)
-    }
-    #[inline(always)]
-    fn round_ties_even(x: f32) -> i64 {
-        x.round_ties_even() as i64
-    }
 }
 
 /// The viewport of a `width × height` target, as lavapipe stores it for
@@ -206,82 +85,6 @@ impl Viewport {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A xorshift stream of f32 bit patterns.
-    fn floats(mut v: u32, n: usize) -> impl Iterator<Item = f32> {
-        (0..n).map(move |_| {
-            v ^= v << 13;
-            v ^= v >> 17;
-            v ^= v << 5;
-            f32::from_bits(v)
-        })
-    }
-
-    #[test]
-    fn fma_is_correctly_rounded() {
-        let check = |a: f32, b: f32, c: f32| {
-            let (got, want) = (fma(a, b, c), a.mul_add(b, c));
-            assert!(
-                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
-                "fma({a:e}, {b:e}, {c:e}) = {got:e}, not {want:e}"
-            );
-        };
-        let mut it = floats(0x9e37_79b9, 300_000);
-        while let (Some(a), Some(b), Some(c)) = (it.next(), it.next(), it.next()) {
-            check(a, b, c);
-            // Magnitudes the rasterizer sees.
-            let (a, b, c) = (a.fract() * 2048.0, b.fract(), c.fract() * 4096.0);
-            check(a, b, c);
-        }
-        // Products whose sum with c lands on an f32 midpoint in f64, and
-        // near it: 1 + 2^-24 (a tie) and its neighbours by 2^-60.
-        for d in [-1.0f32, 0.0, 1.0] {
-            let a = 1.0 + f32::EPSILON; // 1 + 2^-23
-            let b = f32::from_bits(0x3380_0000) * (1.0 + d * f32::EPSILON); // 2^-24 (1 ± 2^-23)
-            check(a, b, 1.0);
-            check(-a, b, -1.0);
-            check(a, -b, 1.0);
-        }
-        for (a, b, c) in [
-            (0.0, 5.0, -0.0),
-            (-0.0, 5.0, 0.0),
-            (f32::MAX, 2.0, -f32::MAX),
-            (1e-30, 1e-10, 0.0),
-            (f32::INFINITY, 0.0, 1.0),
-            (f32::NAN, 1.0, 1.0),
-        ] {
-            check(a, b, c);
-        }
-    }
-
-    #[test]
-    fn rounding_is_ties_to_even() {
-        let check = |x: f32| {
-            assert_eq!(
-                round_ties_even_to_i64(x),
-                x.round_ties_even() as i64,
-                "at {x:e}"
-            )
-        };
-        for i in -4096..=4096 {
-            let x = i as f32 / 8.0;
-            check(x);
-            check(f32::from_bits(x.to_bits() + 1));
-            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
-        }
-        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0, 268_435_456.0] {
-            for d in -8..=8 {
-                let x = base + d as f32 * 0.5;
-                check(x);
-                check(-x);
-            }
-        }
-        for x in floats(0x1234_5678, 100_000) {
-            if x.is_finite() && x.abs() < 1e18 {
-                check(x);
-            }
-        }
-    }
 
     #[test]
     fn snapping_rounds_ties_to_even_from_the_pixel_centre() {
