@@ -355,64 +355,6 @@ fn tone_map_batch(frame: &FrameUniforms, out: &mut [Color<LinearRgba>]) {
     }
 }
 
-/// A batch of fragments through `P`'s fragment stage (with quad
-/// derivatives when `quads` is given), as a [`Kernel`](crate::cpu::Kernel):
-/// [`cpu::run`](crate::cpu::run) compiles it with the CPU's SSE4.1 and FMA
-/// where it has them (`floor` and friends become instructions, not library
-/// calls), with the same results.
-struct ShadeBatch<'a, P: Program> {
-    frame: &'a FrameUniforms,
-    instance: &'a InstanceUniforms,
-    params: &'a P::Params,
-    textures: &'a [Arc<Texture>],
-    shadow_maps: &'a ShadowMaps,
-    inputs: &'a [FragmentInput],
-    varyings: &'a [VaryingBlock],
-    quads: Option<&'a [QuadNeighbours<VaryingBlock>]>,
-    out: &'a mut [Color<LinearRgba>],
-}
-
-impl<P: Program> crate::cpu::Kernel for ShadeBatch<'_, P> {
-    type Output = ();
-    #[inline(always)]
-    fn run<A: crate::cpu::Arithmetic>(self) {
-        let Self {
-            frame,
-            instance,
-            params,
-            textures,
-            shadow_maps,
-            inputs,
-            varyings,
-            quads,
-            out,
-        } = self;
-        let shade = |v: &VaryingBlock, input: &FragmentInput| {
-            let v = P::Varyings::from_block(v);
-            P::fragment_with_shadows(frame, instance, params, textures, shadow_maps, &v, input)
-        };
-        let Some(quads) = quads else {
-            for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
-                *o = shade(v, input);
-            }
-            return;
-        };
-        // Consecutive fragments of one quad (a row's pixel pairs) share
-        // its recorded derivatives.
-        let mut recorded = None;
-        for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
-            let key = quad_of(input.position);
-            if recorded != Some(key) {
-                record_quad(|lane| {
-                    let _ = shade(&quad.varyings[lane], &quad.inputs[lane]);
-                });
-                recorded = Some(key);
-            }
-            *o = replay(|| shade(v, input));
-        }
-    }
-}
-
 fn read_params<P: Program>(bytes: &[u8]) -> P::Params {
     // A `Material` always stores exactly the block's size; anything else is
     // a zeroed block rather than a panic.
@@ -472,17 +414,18 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
-        crate::cpu::run(ShadeBatch::<P> {
-            frame,
-            instance,
-            params: &params,
-            textures,
-            shadow_maps,
-            inputs,
-            varyings,
-            quads: None,
-            out,
-        });
+        for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
+            let v = P::Varyings::from_block(v);
+            *o = P::fragment_with_shadows(
+                frame,
+                instance,
+                &params,
+                textures,
+                shadow_maps,
+                &v,
+                input,
+            );
+        }
         tone_map_batch(frame, out);
     }
     fn needs_quads(&self, textures: &[Arc<Texture>]) -> bool {
@@ -517,17 +460,32 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
-        crate::cpu::run(ShadeBatch::<P> {
-            frame,
-            instance,
-            params: &params,
-            textures,
-            shadow_maps,
-            inputs,
-            varyings,
-            quads: Some(quads),
-            out,
-        });
+        // Consecutive fragments of one quad (a row's pixel pairs) share
+        // its recorded derivatives.
+        let mut recorded = None;
+        for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
+            let key = quad_of(input.position);
+            if recorded != Some(key) {
+                record_quad(|lane| {
+                    let v = P::Varyings::from_block(&quad.varyings[lane]);
+                    let lane_input = &quad.inputs[lane];
+                    let _ = P::fragment_with_shadows(
+                        frame,
+                        instance,
+                        &params,
+                        textures,
+                        shadow_maps,
+                        &v,
+                        lane_input,
+                    );
+                });
+                recorded = Some(key);
+            }
+            let v = P::Varyings::from_block(v);
+            *o = replay(|| {
+                P::fragment_with_shadows(frame, instance, &params, textures, shadow_maps, &v, input)
+            });
+        }
         tone_map_batch(frame, out);
     }
 }
