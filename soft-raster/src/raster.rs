@@ -218,11 +218,16 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                     }
                 }
             }
-            while pass != 0 {
-                let k = pass.trailing_zeros() as usize;
-                pass &= pass - 1;
-                let l = [l0[k], l1[k], l2[k]];
-                push_fragment(t, interp, state, batch, x + k as u32, y, l, depth[k]);
+            if pass != 0 {
+                // The interpolation weights of the four lanes at once (one
+                // `divps` for the perspective divide of four pixels).
+                let (u, w) = weights4(t, state, [l0, l1, l2]);
+                while pass != 0 {
+                    let k = pass.trailing_zeros() as usize;
+                    pass &= pass - 1;
+                    let varyings = weighted(interp, state, u[k], w[k]);
+                    push_interpolated(t, batch, x + k as u32, y, varyings, depth[k]);
+                }
             }
             for (ei, si) in e.iter_mut().zip(step) {
                 *ei += 4 * si;
@@ -361,6 +366,20 @@ pub(crate) fn push_fragment<V: Affine>(
     depth: f32,
 ) {
     let varyings = interpolate(t, interp, state, [l0, l1, l2]);
+    push_interpolated(t, batch, x, y, varyings, depth);
+}
+
+/// Appends the fragment at pixel `(x, y)` of `t` with its varyings and
+/// depth to the batch.
+#[inline(always)]
+fn push_interpolated<V>(
+    t: &TriSetup,
+    batch: &mut Batch<V>,
+    x: u32,
+    y: u32,
+    varyings: V,
+    depth: f32,
+) {
     // The batch is flushed before a row that might not fit: never more
     // than MAX_BATCH.
     let n = batch.len;
@@ -372,6 +391,36 @@ pub(crate) fn push_fragment<V: Affine>(
     };
     batch.varyings[n] = varyings;
     batch.len = n + 1;
+}
+
+/// [`interpolate`]'s weights of vertices 1 and 2 for four pixels'
+/// barycentrics `l` (lane by lane the same operations, so the same bits).
+#[inline(always)]
+fn weights4(
+    t: &TriSetup,
+    state: &PipelineState,
+    [l0, l1, l2]: [glam::Vec4; 3],
+) -> (glam::Vec4, glam::Vec4) {
+    match state.interpolation {
+        Interpolation::Perspective => {
+            let q0 = l0 * t.inv_w[0];
+            let q1 = l1 * t.inv_w[1];
+            let q2 = l2 * t.inv_w[2];
+            let s = glam::Vec4::ONE / (q0 + q1 + q2);
+            (q1 * s, q2 * s)
+        }
+        Interpolation::Linear => (l1, l2),
+        Interpolation::Flat => (glam::Vec4::ZERO, glam::Vec4::ZERO),
+    }
+}
+
+/// The varyings at weights `(u, w)` of vertices 1 and 2 (see [`weights4`]).
+#[inline(always)]
+fn weighted<V: Affine>(interp: &Interp<V>, state: &PipelineState, u: f32, w: f32) -> V {
+    match state.interpolation {
+        Interpolation::Flat => interp.v0,
+        _ => interp.at(u, w),
+    }
 }
 
 /// The varyings at screen-space barycentrics `l` of `t`, as the state's
