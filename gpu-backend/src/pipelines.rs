@@ -31,10 +31,11 @@ pub(crate) struct Pipelines {
     /// The group 2 and pipeline layouts of programs with cube maps, by
     /// texture count and cube-slot mask, made when first needed.
     cube_layouts: HashMap<(usize, u32), (wgpu::BindGroupLayout, wgpu::PipelineLayout)>,
-    /// Each program's module, and whether it declares the specialization
-    /// constants (every `shader!` program does; a hand-written
+    /// Each program's module, and which of the specialization constants
+    /// it declares (bit `k`: [`SPEC_CONSTANTS`]`[k]`; every `shader!`
+    /// program declares them all, a hand-written
     /// [`Program::wgsl`](shaders::Program::wgsl) may not).
-    modules: HashMap<TypeId, (wgpu::ShaderModule, bool)>,
+    modules: HashMap<TypeId, (wgpu::ShaderModule, u32)>,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
 
@@ -50,14 +51,18 @@ pub(crate) type PipelineKey = (
 );
 
 /// The scene values a pipeline is compiled for, as pipeline-overridable
-/// constants (`SPEC_LIGHT_COUNT`, `SPEC_SHADOW_COUNT`, `SPEC_LIGHT_KINDS`):
-/// the shaders bound their light loop and shadow lookups by them and guard
-/// each light kind's code with them
-/// ([`shader_ops::scene_light_count`](shaders::shader_ops::scene_light_count)),
-/// so the driver compiles a loop of the scene's length, no shadow lookup
-/// without shadows and no code for absent light kinds. Measured on lavapipe (peers bench, sphere
-/// 2k, 640×480): the general Lambert took 3.6× the time of the same
-/// shading without the light loop and shadow lookup.
+/// constants (`SPEC_LIGHT_COUNT`, `SPEC_SHADOW_COUNT`, `SPEC_LIGHT_KINDS`,
+/// `SPEC_TONE_MAPPING`, with `SPEC_EXACT` saying that they are the frame's
+/// own values): the shaders take their light loop's length, shadow
+/// lookups, light kinds and tone curve from them
+/// ([`shader_ops::scene_light_count`](shaders::shader_ops::scene_light_count)
+/// and its siblings), so the driver compiles an unrolled loop of the
+/// scene's length, no shadow lookup without shadows, no code for absent
+/// light kinds and the one tone curve in use. lavapipe runs every branch
+/// of a fragment shader under lane masks, so each of these otherwise costs
+/// every fragment. Measured on lavapipe (peers bench, sphere 2k, 640×480):
+/// the general Lambert took 3.6× the time of the same shading without the
+/// light loop and shadow lookup.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) struct Specialization {
     /// Lights in the frame (at most `MAX_LIGHTS`).
@@ -66,24 +71,51 @@ pub(crate) struct Specialization {
     pub shadow_count: u32,
     /// The light kinds in use, as `FrameUniforms::light_kinds`.
     pub light_kinds: u32,
+    /// The tone curve, as `FrameUniforms::tone_mapping`.
+    pub tone_mapping: u32,
 }
 
+/// The specialization constants, in the order of
+/// [`Specialization::constants`].
+const SPEC_CONSTANTS: [&str; 5] = [
+    "SPEC_LIGHT_COUNT",
+    "SPEC_SHADOW_COUNT",
+    "SPEC_LIGHT_KINDS",
+    "SPEC_TONE_MAPPING",
+    "SPEC_EXACT",
+];
+
 impl Specialization {
-    /// The counts of `frame`, clamped as the shaders clamp them.
+    /// The values of `frame`, clamped as the shaders clamp them.
     pub fn of(frame: &FrameUniforms) -> Self {
         Self {
             light_count: shaders::shader_ops::scene_light_count(frame),
             shadow_count: shaders::shader_ops::scene_shadow_count(frame),
             light_kinds: frame.light_kinds,
+            tone_mapping: shaders::shader_ops::scene_tone_mapping(frame),
         }
     }
-    fn constants(self) -> [(&'static str, f64); 3] {
-        [
-            ("SPEC_LIGHT_COUNT", f64::from(self.light_count)),
-            ("SPEC_SHADOW_COUNT", f64::from(self.shadow_count)),
-            ("SPEC_LIGHT_KINDS", f64::from(self.light_kinds)),
-        ]
+
+    /// The constants' values (`SPEC_EXACT` true: they are the frame's).
+    fn constants(self) -> [(&'static str, f64); 5] {
+        let values = [
+            f64::from(self.light_count),
+            f64::from(self.shadow_count),
+            f64::from(self.light_kinds),
+            f64::from(self.tone_mapping),
+            1.0,
+        ];
+        std::array::from_fn(|k| (SPEC_CONSTANTS[k], values[k]))
     }
+}
+
+/// Bit `k` set: `wgsl` declares the override [`SPEC_CONSTANTS`]`[k]`.
+fn declared_constants(wgsl: &str) -> u32 {
+    SPEC_CONSTANTS
+        .iter()
+        .zip(0..)
+        .filter(|(c, _)| wgsl.contains(&format!("override {c}:")))
+        .fold(0, |mask, (_, k)| mask | 1 << k)
 }
 
 fn uniform_entry(binding: u32, size: usize, dynamic: bool) -> wgpu::BindGroupLayoutEntry {
@@ -329,13 +361,11 @@ impl Pipelines {
             program: program.name(),
             message: format!("{what}: {e}"),
         };
-        let (module, specializable) = match self.modules.entry(key.0) {
+        let (module, declared) = match self.modules.entry(key.0) {
             Entry::Occupied(e) => e.into_mut(),
             Entry::Vacant(slot) => {
                 let wgsl = program.wgsl();
-                let specializable = ["SPEC_LIGHT_COUNT", "SPEC_SHADOW_COUNT", "SPEC_LIGHT_KINDS"]
-                    .iter()
-                    .all(|c| wgsl.contains(&format!("override {c}")));
+                let declared = declared_constants(&wgsl);
                 let (module, error) = caught(device, || {
                     device.create_shader_module(wgpu::ShaderModuleDescriptor {
                         label: Some(program.name()),
@@ -345,11 +375,22 @@ impl Pipelines {
                 if let Some(e) = error {
                     return Err(shader_error("its WGSL module is invalid", e));
                 }
-                slot.insert((module, specializable))
+                slot.insert((module, declared))
             }
         };
-        let constants = spec.constants();
-        let constants: &[(&str, f64)] = if *specializable { &constants } else { &[] };
+        // A module that declares only some of the constants gets those but
+        // never `SPEC_EXACT` alone: it then reads the frame's values.
+        let all = (1 << SPEC_CONSTANTS.len()) - 1;
+        let constants: Vec<(&str, f64)> = spec
+            .constants()
+            .into_iter()
+            .zip(0..)
+            .filter(|&((name, _), k)| {
+                *declared >> k & 1 != 0 && (name != "SPEC_EXACT" || *declared == all)
+            })
+            .map(|(c, _)| c)
+            .collect();
+        let constants = constants.as_slice();
         let (count, cubes) = (program.texture_count(), cube_mask(program));
         if cubes != 0 && !self.cube_layouts.contains_key(&(count, cubes)) {
             let group =

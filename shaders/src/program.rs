@@ -538,14 +538,18 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
     );
     // The scene values pipelines are specialized on (`shader_ops::
-    // scene_light_count`, `scene_shadow_count`, `scene_has_light_kind`);
-    // the defaults are the maxima, so a module used without constants is
-    // general.
+    // scene_light_count`, `scene_shadow_count`, `scene_has_light_kind`,
+    // `scene_tone_mapping`); the defaults are the maxima and the frame's
+    // own values (`SPEC_EXACT` false), so a module used without constants
+    // is general. `SPEC_EXACT` says the constants are the frame's values,
+    // which the shaders then use in place of the frame's.
     let _ = writeln!(
         s,
         "override SPEC_LIGHT_COUNT: u32 = {MAX_LIGHTS}u;\n\
          override SPEC_SHADOW_COUNT: u32 = {MAX_SHADOW_MAPS}u;\n\
-         override SPEC_LIGHT_KINDS: u32 = {}u;",
+         override SPEC_LIGHT_KINDS: u32 = {}u;\n\
+         override SPEC_TONE_MAPPING: u32 = 0u;\n\
+         override SPEC_EXACT: bool = false;",
         u32::MAX
     );
     s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");

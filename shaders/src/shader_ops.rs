@@ -259,11 +259,23 @@ pub fn scene_has_light_kind(frame: &crate::FrameUniforms, kind: u32) -> bool {
     frame.light_kinds.checked_shr(kind).unwrap_or(0) & 1 != 0
 }
 
+/// The frame's tone curve, a `TONE_*` code of [`crate::tone`]:
+/// `frame.tone_mapping`.
+///
+/// As [`scene_light_count`]: the GPU backend compiles each pipeline for the
+/// curve of the scene it draws (`SPEC_TONE_MAPPING`), so that the driver
+/// compiles that curve alone instead of running every curve under a lane
+/// mask for each fragment. The value is the same on both backends.
+#[inline(always)]
+pub fn scene_tone_mapping(frame: &crate::FrameUniforms) -> u32 {
+    frame.tone_mapping
+}
+
 /// What shader modules import: the explicit matrix operations, component
 /// access and the scene values the GPU specializes pipelines on.
 pub mod prelude {
     pub use super::{
         Components, Components3, MatrixOps, NormalToVec, Projection, scene_has_light_kind,
-        scene_light_count, scene_shadow_count,
+        scene_light_count, scene_shadow_count, scene_tone_mapping,
     };
 }

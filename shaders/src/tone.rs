@@ -67,6 +67,7 @@ pub fn exposure_scale(ev: f32) -> Result<f32, SceneError> {
 
 crate::shader! {
     use typed_math::{Color, LinearRgb, LinearRgba};
+    use crate::shader_ops::scene_tone_mapping;
     use crate::uniforms::FrameUniforms;
 
     /// `FrameUniforms::tone_mapping` of [`ToneMapping::None`].
@@ -92,9 +93,10 @@ crate::shader! {
     pub fn tone_map(frame: &FrameUniforms, c: Color<LinearRgba>) -> Color<LinearRgba> {
         let x = c.without_alpha() * frame.exposure_scale;
         let mut y = x;
-        if frame.tone_mapping == TONE_REINHARD {
+        let curve = scene_tone_mapping(frame);
+        if curve == TONE_REINHARD {
             y = Color::<LinearRgb>::new(tone_reinhard(x.r()), tone_reinhard(x.g()), tone_reinhard(x.b()));
-        } else if frame.tone_mapping == TONE_ACES_FITTED {
+        } else if curve == TONE_ACES_FITTED {
             y = Color::<LinearRgb>::new(tone_aces_fitted(x.r()), tone_aces_fitted(x.g()), tone_aces_fitted(x.b()));
         }
         y.with_alpha(c.a())

@@ -767,7 +767,23 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
                         format!("`{last}` takes the frame binding: `{last}(frame)`"),
                     );
                 }
-                return Ok(format!("min(frame.{field}, {constant})"));
+                // With `SPEC_EXACT` (the backend compiled the pipeline
+                // for this frame's count) the constant itself, so that the
+                // driver sees a loop of fixed length and unrolls it.
+                return Ok(format!(
+                    "select(min(frame.{field}, {constant}), {constant}, SPEC_EXACT)"
+                ));
+            }
+            if last == "scene_tone_mapping" {
+                if call.args.len() != 1 || !call.args.iter().all(is_frame_binding) {
+                    return err(
+                        call,
+                        "`scene_tone_mapping` takes the frame binding: `scene_tone_mapping(frame)`",
+                    );
+                }
+                // The frame's curve, or with `SPEC_EXACT` the constant the
+                // pipeline was compiled for: the other curves fold away.
+                return Ok("select(frame.tone_mapping, SPEC_TONE_MAPPING, SPEC_EXACT)".to_string());
             }
             if last == "scene_has_light_kind" {
                 if call.args.len() != 2 || !is_frame_binding(&call.args[0]) {
@@ -779,8 +795,14 @@ pub fn expr(cx: &mut FnContext, e: &Expr, pre: &mut String, indent: usize) -> sy
                 let kind = expr(cx, &call.args[1], pre, indent)?;
                 // WGSL's shift takes the amount modulo 32; Rust's
                 // `checked_shr` gives 0 past 31: the same for kinds < 32.
+                // The constant's bit first, so that a kind the pipeline
+                // was not compiled for folds to `false` before the driver
+                // sees it; with `SPEC_EXACT` the frame's mask is the
+                // constant and is not read. `kind` is a constant in
+                // practice: evaluating it twice costs nothing.
                 return Ok(format!(
-                    "((((frame.light_kinds & SPEC_LIGHT_KINDS) >> ({kind})) & 1u) != 0u)"
+                    "((((SPEC_LIGHT_KINDS >> ({kind})) & 1u) != 0u) && \
+                     (SPEC_EXACT || (((frame.light_kinds >> ({kind})) & 1u) != 0u)))"
                 ));
             }
             if last == "lerp" && segs.len() <= 2 {
