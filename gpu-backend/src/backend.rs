@@ -69,6 +69,34 @@ struct Staging {
     instances: Vec<u8>,
     materials: Vec<u8>,
     draws: Vec<Draw>,
+    /// What the frame, instance and material buffers hold now.
+    uploaded: Uploaded,
+}
+
+/// The bytes last written to each uniform buffer, so that a frame whose
+/// uniforms did not change (a still scene, a benchmark) writes nothing:
+/// each `write_buffer` costs a staging buffer and a copy in a command
+/// buffer of its own ahead of the frame's.
+#[derive(Default)]
+struct Uploaded {
+    frame: Vec<u8>,
+    instances: Vec<u8>,
+    materials: Vec<u8>,
+}
+
+/// Writes `bytes` to `buffer` at offset 0 unless `uploaded` (what the
+/// buffer holds) already equals them; then remembers them.
+fn write_if_changed(
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+    bytes: &[u8],
+    uploaded: &mut Vec<u8>,
+) {
+    if uploaded.as_slice() != bytes {
+        queue.write_buffer(buffer, 0, bytes);
+        uploaded.clear();
+        uploaded.extend_from_slice(bytes);
+    }
 }
 
 /// One draw call, resolved before the render pass.
@@ -143,6 +171,8 @@ impl GpuBackend {
     /// uploads) so that an object left invalid cannot fail later frames;
     /// the next frame recreates what it needs.
     fn forget_gpu_state(&mut self) {
+        // A failed frame may not have written what `uploaded` says.
+        self.staging.uploaded = Uploaded::default();
         self.offscreen = None;
         self.multisample = None;
         self.uniforms = None;
@@ -253,8 +283,12 @@ impl GpuBackend {
 
             // Uniforms: one frame block; per instance, its block and its
             // material block in slot `i` of two dynamically offset buffers.
-            ctx.queue
-                .write_buffer(frame_buffer, 0, bytemuck::bytes_of(&frame));
+            write_if_changed(
+                &ctx.queue,
+                frame_buffer,
+                bytemuck::bytes_of(&frame),
+                &mut staging.uploaded.frame,
+            );
             let needed = instances.len().max(1);
             if uniforms.as_ref().is_none_or(|u| u.capacity < needed) {
                 let capacity = needed.next_power_of_two();
@@ -267,6 +301,9 @@ impl GpuBackend {
                         instances.len()
                     )));
                 }
+                // New buffers hold nothing yet.
+                staging.uploaded.instances.clear();
+                staging.uploaded.materials.clear();
                 *uniforms = Some(UniformBuffers::new(
                     &ctx.device,
                     &pipelines.instance_layout,
@@ -298,10 +335,19 @@ impl GpuBackend {
                 staging.materials[at..at + params.len()].copy_from_slice(params);
             }
             if !staging.instances.is_empty() {
-                ctx.queue
-                    .write_buffer(&uniforms.instances, 0, &staging.instances);
-                ctx.queue
-                    .write_buffer(&uniforms.materials, 0, &staging.materials);
+                let uploaded = &mut staging.uploaded;
+                write_if_changed(
+                    &ctx.queue,
+                    &uniforms.instances,
+                    &staging.instances,
+                    &mut uploaded.instances,
+                );
+                write_if_changed(
+                    &ctx.queue,
+                    &uniforms.materials,
+                    &staging.materials,
+                    &mut uploaded.materials,
+                );
             }
 
             let mut encoder = ctx.device.create_command_encoder(&Default::default());

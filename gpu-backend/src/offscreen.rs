@@ -120,6 +120,11 @@ impl Offscreen {
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
             let padded = padded_row_bytes(self.width) as usize;
             let row = self.width as usize * 4;
+            if padded == row {
+                // Rows without padding (widths a multiple of 64): the
+                // mapped bytes are the image, copied once.
+                return Ok(Image::from_rgba8(self.width, self.height, &view[..])?);
+            }
             // One fallible allocation: too little memory is an error.
             let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
             for (dst, src) in image
