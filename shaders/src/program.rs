@@ -171,6 +171,13 @@ pub trait Program: Send + Sync + 'static {
     const FRAGMENT_FN: &'static str;
     /// Whether the fragment stage takes a [`FragmentInput`] after the varyings.
     const FRAGMENT_TAKES_INPUT: bool;
+    /// The varyings fields the fragment stage reads, `None` (the default)
+    /// for all of them. The GPU interface between the stages carries only
+    /// these ([`assemble_wgsl`]): lavapipe pays for every vertex output in
+    /// each vertex and triangle whether the fragment stage reads it or
+    /// not. `shader!` finds them in the fragment stage's body; the CPU
+    /// backend ignores it.
+    const FRAGMENT_READS: Option<&'static [&'static str]> = None;
 
     /// The translated WGSL functions, those of the libraries the program
     /// uses first, each source once.
@@ -592,7 +599,12 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
 
     // The inter-stage interface: the varyings' fields at consecutive
     // locations (WGSL has no nested structs at stage boundaries).
-    let members = P::Varyings::members();
+    // Fields the fragment stage never reads do not cross: the fragment's
+    // `v` keeps them zero.
+    let mut members = P::Varyings::members();
+    if let Some(read) = P::FRAGMENT_READS {
+        members.retain(|m| read.contains(&m.name));
+    }
     s.push_str("struct StageIo {\n    @builtin(position) clip_position: vec4<f32>,\n");
     for (i, m) in members.iter().enumerate() {
         let _ = writeln!(s, "    @location({i}) {}: {},", m.name, m.wgsl_type);

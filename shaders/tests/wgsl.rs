@@ -180,3 +180,28 @@ fn generated_declarations_are_what_the_shaders_see() {
     assert!(decl.contains("@location(0) position: vec3<f32>,"), "{decl}");
     assert!(decl.contains("const MAX_LIGHTS: u32 = 8u;"), "{decl}");
 }
+
+/// The `@location` members of the stage interface of `source`.
+fn stage_io_members(source: &str) -> Vec<String> {
+    let start = source.find("struct StageIo {").expect("a StageIo struct");
+    let end = start + source[start..].find('}').expect("its end");
+    source[start..end]
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("@location("))
+        .map(|l| l.split([')', ':']).nth(1).unwrap_or("").trim().to_string())
+        .collect()
+}
+
+#[test]
+fn only_the_varyings_the_fragment_stage_reads_cross_to_it() {
+    // Lambert reads the normal, the position (point lights, shadows) and
+    // the vertex colour, never the uv.
+    assert_eq!(
+        stage_io_members(&wgsl_source(Shading::Lambert)),
+        ["world_position", "world_normal", "color"]
+    );
+    assert_eq!(stage_io_members(&wgsl_source(Shading::Unlit)), ["color"]);
+    assert!(stage_io_members(&wgsl_source(Shading::Depth)).is_empty());
+    // A textured model reads its uv.
+    assert!(stage_io_members(&wgsl_source(Shading::Textured)).contains(&"uv".to_string()));
+}
