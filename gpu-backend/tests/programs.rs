@@ -492,3 +492,50 @@ fn uniform_blocks_larger_than_a_slot_are_errors() {
     });
     assert!(gpu.render(&scene).is_err());
 }
+
+#[test]
+fn alternating_scenes_each_get_their_own_uniforms() {
+    if skip_gpu() {
+        eprintln!("SKIPPED (TYPED3D_SKIP_GPU_TESTS=1)");
+        return;
+    }
+    // The backend skips uniform writes whose bytes did not change: frames
+    // that alternate between two scenes (colour, light, transform) must
+    // still draw each scene as it is, and repeat a frame exactly.
+    let size = 32;
+    let sphere = Arc::new(generate::uv_sphere(1.0, 24, 12).unwrap());
+    let scene = |colour: Color<LinearRgba>, light: Vec3<typed_math::World>, dx: f32| {
+        let mut scene = Scene::new(camera(size));
+        scene.add_light(Light::Directional {
+            direction: Dir3::new(light).unwrap(),
+            color: Color::<LinearRgb>::WHITE,
+            intensity: 1.0,
+        });
+        scene.add(Instance {
+            mesh: sphere.clone(),
+            transform: Mat4::translate(Vec3::new(dx, 0.0, 0.0)),
+            material: Material::new(Shading::Lambert, colour),
+        });
+        scene
+    };
+    let a = scene(
+        linear_rgba(0.8, 0.3, 0.2, 1.0),
+        Vec3::new(-1.0, -1.0, -1.0),
+        0.0,
+    );
+    let b = scene(
+        linear_rgba(0.1, 0.6, 0.9, 1.0),
+        Vec3::new(1.0, 0.0, -1.0),
+        0.3,
+    );
+    let mut gpu = gpu();
+    let first_a = gpu.render(&a).unwrap();
+    let first_b = gpu.render(&b).unwrap();
+    assert_ne!(first_a, first_b);
+    for _ in 0..2 {
+        assert_eq!(gpu.render(&a).unwrap(), first_a);
+        assert_eq!(gpu.render(&b).unwrap(), first_b);
+    }
+    // A fresh backend draws the second scene the same as the reused one.
+    assert_eq!(self::gpu().render(&b).unwrap(), first_b);
+}
