@@ -171,6 +171,13 @@ pub trait Program: Send + Sync + 'static {
     const FRAGMENT_FN: &'static str;
     /// Whether the fragment stage takes a [`FragmentInput`] after the varyings.
     const FRAGMENT_TAKES_INPUT: bool;
+    /// The varyings fields the fragment stage reads, `None` (the default)
+    /// for all of them. The GPU interface between the stages carries only
+    /// these ([`assemble_wgsl`]): lavapipe pays for every vertex output in
+    /// each vertex and triangle whether the fragment stage reads it or
+    /// not. `shader!` finds them in the fragment stage's body; the CPU
+    /// backend ignores it.
+    const FRAGMENT_READS: Option<&'static [&'static str]> = None;
 
     /// The translated WGSL functions, those of the libraries the program
     /// uses first, each source once.
@@ -538,14 +545,18 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
         "struct VertexResult {{\n    clip: vec4<f32>,\n    varyings: {varyings},\n}}\n"
     );
     // The scene values pipelines are specialized on (`shader_ops::
-    // scene_light_count`, `scene_shadow_count`, `scene_has_light_kind`);
-    // the defaults are the maxima, so a module used without constants is
-    // general.
+    // scene_light_count`, `scene_shadow_count`, `scene_has_light_kind`,
+    // `scene_tone_mapping`); the defaults are the maxima and the frame's
+    // own values (`SPEC_EXACT` false), so a module used without constants
+    // is general. `SPEC_EXACT` says the constants are the frame's values,
+    // which the shaders then use in place of the frame's.
     let _ = writeln!(
         s,
         "override SPEC_LIGHT_COUNT: u32 = {MAX_LIGHTS}u;\n\
          override SPEC_SHADOW_COUNT: u32 = {MAX_SHADOW_MAPS}u;\n\
-         override SPEC_LIGHT_KINDS: u32 = {}u;",
+         override SPEC_LIGHT_KINDS: u32 = {}u;\n\
+         override SPEC_TONE_MAPPING: u32 = 0u;\n\
+         override SPEC_EXACT: bool = false;",
         u32::MAX
     );
     s.push_str("@group(0) @binding(0) var<uniform> frame: FrameUniforms;\n");
@@ -588,7 +599,12 @@ pub fn assemble_wgsl<P: Program + ?Sized>() -> String {
 
     // The inter-stage interface: the varyings' fields at consecutive
     // locations (WGSL has no nested structs at stage boundaries).
-    let members = P::Varyings::members();
+    // Fields the fragment stage never reads do not cross: the fragment's
+    // `v` keeps them zero.
+    let mut members = P::Varyings::members();
+    if let Some(read) = P::FRAGMENT_READS {
+        members.retain(|m| read.contains(&m.name));
+    }
     s.push_str("struct StageIo {\n    @builtin(position) clip_position: vec4<f32>,\n");
     for (i, m) in members.iter().enumerate() {
         let _ = writeln!(s, "    @location({i}) {}: {},", m.name, m.wgsl_type);
