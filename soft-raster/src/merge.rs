@@ -67,20 +67,15 @@ impl Srgb8Encoder {
         if linear.is_nan() || linear <= 0.0 {
             return 0;
         }
-        let bucket = (linear.to_bits() >> START_SHIFT) as usize;
-        if bucket >= START_LEN - 1 {
-            // ≥ 1.0, above every threshold (the last is below 1).
-            return 255;
-        }
-        let code = self.start[bucket];
-        code + u8::from(self.thresholds[code as usize] <= linear)
+        self.encode_non_negative(linear)
     }
 
-    /// [`encode`](Self::encode) of a value in `[+0, 1]` (clamped, not NaN):
-    /// the same code without the range tests.
+    /// [`encode`](Self::encode) of `+0` or a positive value (not NaN, not
+    /// `−0`): the same code without the range tests.
     #[inline(always)]
-    fn encode_unit(self, linear: f32) -> u8 {
-        // 1.0 is the last bucket, whose code is 255 with +∞ after it.
+    fn encode_non_negative(self, linear: f32) -> u8 {
+        // Every value ≥ 1 is in the last bucket (that of 1.0), whose code
+        // is 255 with +∞ after it.
         let bucket = ((linear.to_bits() >> START_SHIFT) as usize).min(START_LEN - 1);
         let code = self.start[bucket];
         code.saturating_add(u8::from(self.thresholds[code as usize] <= linear))
@@ -108,7 +103,13 @@ pub(crate) fn encode_unorm8(a: f32) -> u8 {
     if a.is_nan() {
         return 0;
     }
-    (a.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    unorm8_of_unit(a.clamp(0.0, 1.0))
+}
+
+/// [`encode_unorm8`] of a value already in `[0, 1]`.
+#[inline(always)]
+fn unorm8_of_unit(a: f32) -> u8 {
+    (a * 255.0 + 0.5) as u8
 }
 
 #[inline(always)]
@@ -146,10 +147,10 @@ pub(crate) fn merge_srgb8(
             .max(glam::Vec4::ZERO)
             .min(glam::Vec4::ONE);
         *dst = [
-            enc.encode_unit(c.x),
-            enc.encode_unit(c.y),
-            enc.encode_unit(c.z),
-            (c.w * 255.0 + 0.5) as u8,
+            enc.encode_non_negative(c.x),
+            enc.encode_non_negative(c.y),
+            enc.encode_non_negative(c.z),
+            unorm8_of_unit(c.w),
         ];
         return;
     }

@@ -13,7 +13,7 @@ use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
 use crate::msaa::rasterize_in_tile_4x;
-use crate::quad::{BatchShader, NoDiscard, Plain, WithQuads};
+use crate::quad::{BatchShader, DepthPass, NoDiscard, Plain, WithQuads};
 use crate::raster::{DiscardMask, Fragment, TileCounts, finish_tile, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
@@ -341,6 +341,53 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
             vertex_shader,
             NoDiscard(fragment_shader),
         )
+    }
+
+    /// A depth pass: the triangles' depth tested and written as by
+    /// [`draw_batched`](Rasterizer::draw_batched), with no fragment stage
+    /// and no colour written (what a shadow map needs; draw into a
+    /// [`ColorFormat::DepthOnly`](crate::ColorFormat::DepthOnly) target to
+    /// have no colour buffer at all). The varyings are not interpolated.
+    ///
+    /// ```
+    /// use soft_raster::{ColorFormat, PipelineState, Rasterizer, Target};
+    /// use typed_math::ClipPoint;
+    ///
+    /// let mut target = Target::new(8, 8, ColorFormat::DepthOnly).unwrap();
+    /// let quad = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+    ///     .map(|(x, y)| ClipPoint::new(x, y, 0.25, 1.0));
+    /// let stats = Rasterizer::<f32>::new()
+    ///     .draw_depth(
+    ///         &mut target,
+    ///         &PipelineState::default(),
+    ///         &quad,
+    ///         &[0, 1, 2, 0, 2, 3],
+    ///         |batch: &[ClipPoint], out: &mut Vec<(ClipPoint, f32)>| {
+    ///             out.extend(batch.iter().map(|&p| (p, 0.0)))
+    ///         },
+    ///     )
+    ///     .unwrap();
+    /// assert_eq!((stats.fragments_shaded, stats.fragments_written), (0, 64));
+    /// assert_eq!(target.depth_at(3, 3), Some(0.25));
+    /// ```
+    pub fn draw_depth<I, VS>(
+        &mut self,
+        target: &mut Target,
+        state: &PipelineState,
+        vertices: &[I],
+        indices: &[u32],
+        vertex_shader: VS,
+    ) -> Result<Stats, DrawError>
+    where
+        I: Sync,
+        VS: Fn(&[I], &mut Vec<(ClipPoint, V)>) + Sync + Send,
+    {
+        let state = PipelineState {
+            // Nothing varies: no interpolation per fragment.
+            interpolation: Interpolation::Flat,
+            ..*state
+        };
+        self.draw_batched_with(target, &state, vertices, indices, vertex_shader, DepthPass)
     }
 
     /// [`draw_batched`](Rasterizer::draw_batched) for a fragment shader that

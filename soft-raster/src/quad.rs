@@ -26,6 +26,11 @@ pub(crate) trait BatchShader<V> {
     fn may_discard(&self) -> bool {
         true
     }
+    /// Whether there is a fragment stage at all (a constant per type): a
+    /// depth pass has none, and its fragments are never batched.
+    fn shades(&self) -> bool {
+        true
+    }
     fn shade(
         &self,
         inputs: &[FragmentInput],
@@ -82,6 +87,35 @@ where
         out: &mut [Color<LinearRgba>],
     ) -> DiscardMask {
         (self.0)(inputs, varyings, out);
+        0
+    }
+}
+
+/// No fragment stage: a depth pass (`draw_depth`).
+pub(crate) struct DepthPass;
+
+impl<V> BatchShader<V> for DepthPass {
+    #[inline(always)]
+    fn wants_quads(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn may_discard(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn shades(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn shade(
+        &self,
+        _inputs: &[FragmentInput],
+        _varyings: &[V],
+        _quads: &[QuadNeighbours<V>],
+        _out: &mut [Color<LinearRgba>],
+    ) -> DiscardMask {
+        // Never called: the rasterizer batches no fragment of a depth pass.
         0
     }
 }

@@ -7,8 +7,12 @@
 //! shaded by one call of the batch fragment shader whenever the next row
 //! might not fit (and at the end of the triangle), then merged in order.
 //! A triangle's fragments are distinct pixels, so merging a few rows later
-//! gives the same image. A dynamically dispatched shader (a `DynProgram`)
-//! therefore costs one virtual call per batch, not per fragment or row.
+//! gives the same image. A shader that never discards gets its depth
+//! written at the test instead, and its batch spans the tile's triangles
+//! (see [`rasterize_in_tile`]). A dynamically dispatched shader (a
+//! `DynProgram`) therefore costs one virtual call per batch, not per
+//! fragment, row or (small) triangle. A depth pass (`draw_depth`) has no
+//! fragment stage and no batches.
 
 use shaders::{FragmentInput, QuadNeighbours};
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
@@ -46,8 +50,8 @@ const _: () = assert!(MAX_BATCH <= DiscardMask::BITS as usize);
 // In-tile pixel indices fit the batch's `u16`s.
 const _: () = assert!(TILE * TILE <= 1 << 16);
 
-/// The fragments of one triangle (one or more rows of a tile) that passed
-/// the depth test, in structure
+/// The fragments (of one triangle, or of several for a shader that never
+/// discards) that passed the depth test, in structure
 /// of arrays: the batch shader reads `inputs[..len]` and `varyings[..len]`
 /// and writes `colors[..len]`; `index` is where each goes in the tile.
 pub(crate) struct Batch<V> {
@@ -122,6 +126,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         return;
     }
     let early_depth = !fs.may_discard();
+    // A depth pass has no fragment stage: its fragments are depth-tested
+    // and written, never batched.
+    let shade = fs.shades();
     // Per-triangle constants of the interpolation, computed at the first
     // covered pixel (many small triangles cover none).
     let mut interp: Option<Interp<V>> = None;
@@ -150,7 +157,11 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 if (e[0] + ed.bias[0]) | (e[1] + ed.bias[1]) | (e[2] + ed.bias[2]) >= 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
                     let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
-                    test_pixel(t, interp, tile, state, batch, x, y, e, early_depth);
+                    if test_pixel(t, interp, tile, state, batch, x, y, e, early_depth, shade)
+                        && !shade
+                    {
+                        counts.written += 1;
+                    }
                 }
                 e[0] += step[0];
                 e[1] += step[1];
@@ -218,7 +229,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                     }
                 }
             }
-            if pass != 0 {
+            if !shade {
+                counts.written += u64::from(pass.count_ones());
+            } else if pass != 0 {
                 // The interpolation weights of the four lanes at once (one
                 // `divps` for the perspective divide of four pixels).
                 let (u, w) = weights4(t, state, [l0, l1, l2]);
@@ -235,7 +248,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             x += 4;
         }
         while x <= last {
-            test_pixel(t, interp, tile, state, batch, x, y, e, early_depth);
+            if test_pixel(t, interp, tile, state, batch, x, y, e, early_depth, shade) && !shade {
+                counts.written += 1;
+            }
             e[0] += step[0];
             e[1] += step[1];
             e[2] += step[2];
@@ -319,7 +334,7 @@ impl<V: Affine> Interp<V> {
 }
 
 /// The depth test of one pixel from its edge values `e`; a passing
-/// fragment joins the batch.
+/// fragment joins the batch (when it is to be shaded). Whether it passed.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn test_pixel<V: Affine>(
@@ -332,7 +347,8 @@ fn test_pixel<V: Affine>(
     y: u32,
     e: [i64; 3],
     early_depth: bool,
-) {
+    shade: bool,
+) -> bool {
     // Screen-space barycentrics from the exact edge values; the third from
     // its own edge value, not 1 − l1 − l2, so it is never negative inside.
     let l = [
@@ -343,12 +359,15 @@ fn test_pixel<V: Affine>(
     let depth = t.depth.at(x as f32, y as f32).clamp(0.0, 1.0);
     let stored = &mut tile.depth[in_tile(x, y)];
     if !state.depth_compare.passes(depth, *stored) {
-        return;
+        return false;
     }
     if early_depth && state.depth_write {
         *stored = depth;
     }
-    push_fragment(t, interp, state, batch, x, y, l, depth);
+    if shade {
+        push_fragment(t, interp, state, batch, x, y, l, depth);
+    }
+    true
 }
 
 /// Interpolates the varyings of a fragment that passed the depth test,
@@ -487,9 +506,10 @@ pub(crate) fn shade_batch<V: Affine, FS: BatchShader<V>>(
 
 /// Shades the batch with one call of `fs` and merges the fragments it kept
 /// into the tile in order (depth write, then blend), leaving it empty.
-/// The batch's fragments all belong to `t` (it is flushed at the end of
-/// each triangle), whose interpolation `interp` gives the quad neighbours
-/// of a shader that wants them.
+/// A shader that wants quad neighbours gets them from `t`'s interpolation
+/// `interp`: its batches hold one triangle's fragments (they are flushed
+/// at the end of each triangle; only shaders that never discard, and want
+/// no quads, share batches across triangles).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn flush<V: Affine, FS>(

@@ -14,7 +14,7 @@ use typed_math::{ClipPoint, ClipPointOf, Color, LinearRgba};
 
 use crate::backend::SoftError;
 use crate::pipeline::Rasterizer;
-use crate::state::{CullMode, Interpolation, PipelineState};
+use crate::state::{CullMode, PipelineState};
 use crate::target::{ColorFormat, TILE, Target};
 
 /// The depth pass's target and the maps it fills, kept between frames.
@@ -81,12 +81,8 @@ impl ShadowPass {
             _ => Target::new(size, size, ColorFormat::DepthOnly)?,
         };
         let target = self.target.insert(target);
-        // Depth only: the varyings are all zero, so flat interpolation
-        // gives the same values without interpolating twelve lanes per
-        // fragment.
         let state = PipelineState {
             cull: CullMode::None,
-            interpolation: Interpolation::Flat,
             ..PipelineState::default()
         };
         for (k, shadow) in frame.shadows[..count].iter().enumerate() {
@@ -97,7 +93,7 @@ impl ShadowPass {
                     .entry(instance.mesh.id())
                     .or_insert_with(|| Arc::new(instance.mesh.vertices()))
                     .clone();
-                raster.draw_batched_no_discard(
+                raster.draw_depth(
                     target,
                     &state,
                     &verts,
@@ -108,7 +104,6 @@ impl ShadowPass {
                             (rasterizer_clip(clip), VaryingBlock::ZERO)
                         }))
                     },
-                    |_, _, out| out.fill(Color::<LinearRgba>::TRANSPARENT),
                 )?;
             }
             let layer = maps.layer_mut(k).expect("allocated for `count` layers");

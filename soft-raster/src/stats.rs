@@ -25,7 +25,9 @@ pub struct Stats {
     pub culled_outside: u64,
     /// Culled for a NaN or infinite clip-space coordinate.
     pub culled_non_finite: u64,
-    /// Fragment shader invocations (after the early depth test).
+    /// Fragment shader invocations (after the early depth test). A depth
+    /// pass ([`Rasterizer::draw_depth`](crate::Rasterizer::draw_depth)) has
+    /// none: its fragments count as written only.
     pub fragments_shaded: u64,
     /// Fragments the shader discarded.
     pub fragments_discarded: u64,

@@ -2,7 +2,8 @@
 //! by the triangles of a tile) draws exactly what `draw_batched` draws
 //! with a shader that keeps every fragment: the same bytes, depth and
 //! counters, for overlapping small and large triangles under every depth
-//! mode and blend, in both colour formats.
+//! mode and blend, in both colour formats; `draw_depth` (no fragment
+//! stage) writes the same depth.
 
 mod common;
 
@@ -105,6 +106,40 @@ fn sharing_batches_across_triangles_draws_the_same() {
                         }
                     }
                 }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_depth_pass_writes_the_same_depth_without_shading() {
+    for depth_compare in [DepthCompare::Less, DepthCompare::GreaterEqual] {
+        let state = PipelineState {
+            cull: CullMode::None,
+            depth_compare,
+            ..PipelineState::default()
+        };
+        let (colour, sc) = render(ColorFormat::Rgba8Srgb, &state, true);
+        let verts = scene();
+        let idx: Vec<u32> = (0..verts.len() as u32).collect();
+        let mut depth = Target::new(W, H, ColorFormat::DepthOnly).unwrap();
+        depth.clear(linear_rgba(0.1, 0.2, 0.3, 1.0), 0.8);
+        let sd = Rasterizer::<Color<LinearRgba>>::with_threads(2)
+            .unwrap()
+            .draw_depth(&mut depth, &state, &verts, &idx, |batch, out| {
+                out.extend_from_slice(batch)
+            })
+            .unwrap();
+        assert!(sc.fragments_written > 1000);
+        assert_eq!(sd.fragments_shaded, 0, "no fragment stage");
+        assert_eq!(sd.fragments_written, sc.fragments_written);
+        for y in 0..H {
+            for x in 0..W {
+                assert_eq!(
+                    depth.depth_at(x, y),
+                    colour.depth_at(x, y),
+                    "depth at ({x}, {y})"
+                );
             }
         }
     }
