@@ -175,6 +175,30 @@ fn run_fma_sse41<K: Kernel>(kernel: K) -> K::Output {
     kernel.run::<FmaSse41>()
 }
 
+/// [`run`] for kernels of wide shader code ([`wide`](crate::wide)): where
+/// the CPU has AVX2 and FMA, the kernel is compiled for them, so that the
+/// eight-lane loops become single 256-bit instructions; elsewhere it is
+/// [`run`]. The lanes compute the same bits either way.
+#[inline]
+pub fn run_wide<K: Kernel>(kernel: K) -> K::Output {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2")
+        && std::arch::is_x86_feature_detected!("fma")
+        && std::arch::is_x86_feature_detected!("sse4.1")
+    {
+        // SAFETY: `run_avx2_fma` needs exactly the `avx2`, `fma` and
+        // `sse4.1` target features, which the CPU was just found to have.
+        return unsafe { run_avx2_fma(kernel) };
+    }
+    run(kernel)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,sse4.1")]
+fn run_avx2_fma<K: Kernel>(kernel: K) -> K::Output {
+    kernel.run::<FmaSse41>()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

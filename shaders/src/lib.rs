@@ -77,6 +77,7 @@ pub mod text;
 pub mod texture;
 pub mod tone;
 pub mod uniforms;
+pub mod wide;
 pub mod writing_shaders;
 
 pub use backend::Backend;

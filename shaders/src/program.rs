@@ -225,6 +225,42 @@ pub trait Program: Send + Sync + 'static {
         Self::fragment(frame, instance, params, textures, varyings, input)
     }
 
+    /// Whether [`fragment_lanes`](Program::fragment_lanes) shades its
+    /// fragments in SIMD lanes: true for a `#![wide]` shader module, whose
+    /// CPU fragments the backend then shades [`LANES`](crate::wide::LANES)
+    /// at a time (see [`wide`](crate::wide)).
+    const WIDE: bool = false;
+
+    /// The fragment stage on [`LANES`](crate::wide::LANES) fragments at
+    /// once, lane `k` exactly
+    /// [`fragment_with_shadows`](Program::fragment_with_shadows) of
+    /// `varyings[k]` and `inputs[k]`. `shader!` implements it for
+    /// `#![wide]` modules from the same source; the default shades the
+    /// lanes one by one.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn fragment_lanes(
+        frame: &FrameUniforms,
+        instance: &InstanceUniforms,
+        params: &Self::Params,
+        textures: &[Arc<Texture>],
+        shadow_maps: &ShadowMaps,
+        varyings: &[Self::Varyings; crate::wide::LANES],
+        inputs: &[FragmentInput; crate::wide::LANES],
+    ) -> [Color<LinearRgba>; crate::wide::LANES] {
+        core::array::from_fn(|k| {
+            Self::fragment_with_shadows(
+                frame,
+                instance,
+                params,
+                textures,
+                shadow_maps,
+                &varyings[k],
+                &inputs[k],
+            )
+        })
+    }
+
     /// The complete WGSL module: declarations, bindings, the translated
     /// functions and the entry points `vs_main` and `fs_main`.
     fn wgsl() -> String {
@@ -421,17 +457,30 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
-        for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
-            let v = P::Varyings::from_block(v);
-            *o = P::fragment_with_shadows(
+        if P::WIDE {
+            crate::cpu::run_wide(ShadeLanes::<P> {
                 frame,
                 instance,
-                &params,
+                params: &params,
                 textures,
                 shadow_maps,
-                &v,
-                input,
-            );
+                inputs,
+                varyings,
+                out: &mut *out,
+            });
+        } else {
+            for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
+                let v = P::Varyings::from_block(v);
+                *o = P::fragment_with_shadows(
+                    frame,
+                    instance,
+                    &params,
+                    textures,
+                    shadow_maps,
+                    &v,
+                    input,
+                );
+            }
         }
         tone_map_batch(frame, out);
     }
@@ -494,6 +543,54 @@ impl<P: Program> DynProgram for Erased<P> {
             });
         }
         tone_map_batch(frame, out);
+    }
+}
+
+/// A fragment batch of a [`WIDE`](Program::WIDE) program as a
+/// [`Kernel`](crate::cpu::Kernel): [`LANES`](crate::wide::LANES) fragments
+/// per call of [`fragment_lanes`](Program::fragment_lanes), the last group
+/// padded with copies of its last fragment (shaded and dropped).
+struct ShadeLanes<'a, P: Program> {
+    frame: &'a FrameUniforms,
+    instance: &'a InstanceUniforms,
+    params: &'a P::Params,
+    textures: &'a [Arc<Texture>],
+    shadow_maps: &'a ShadowMaps,
+    inputs: &'a [FragmentInput],
+    varyings: &'a [VaryingBlock],
+    out: &'a mut [Color<LinearRgba>],
+}
+
+impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
+    type Output = ();
+    #[inline(always)]
+    fn run<A: crate::cpu::Arithmetic>(self) {
+        use crate::wide::LANES;
+        let n = self
+            .out
+            .len()
+            .min(self.inputs.len())
+            .min(self.varyings.len());
+        let mut start = 0;
+        while start < n {
+            let count = (n - start).min(LANES);
+            let last = start + count - 1;
+            let pick = |k: usize| (start + k).min(last);
+            let varyings: [P::Varyings; LANES] =
+                core::array::from_fn(|k| P::Varyings::from_block(&self.varyings[pick(k)]));
+            let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| self.inputs[pick(k)]);
+            let colors = P::fragment_lanes(
+                self.frame,
+                self.instance,
+                self.params,
+                self.textures,
+                self.shadow_maps,
+                &varyings,
+                &inputs,
+            );
+            self.out[start..start + count].copy_from_slice(&colors[..count]);
+            start += count;
+        }
     }
 }
 

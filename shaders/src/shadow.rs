@@ -346,6 +346,7 @@ impl ShadowMaps {
 }
 
 crate::shader! {
+    #![wide(per_lane)]
     use crate::shader_ops::prelude::*;
     use crate::uniforms::{FrameUniforms, MAX_LIGHTS};
 

@@ -23,6 +23,7 @@ use syn::{Expr, FnArg, Item, ItemFn, Pat, ReturnType, Type};
 mod reads;
 mod translate;
 mod types;
+mod wide;
 
 use translate::{Binding, FnContext};
 use types::{ident, reference_target, type_name, wgsl_type};
@@ -75,8 +76,22 @@ fn expand(input: Tokens) -> syn::Result<Tokens> {
     };
 
     let mut uses: Vec<syn::Path> = Vec::new();
+    let mut wide_mode: Option<wide::Mode> = None;
     for attr in &file.attrs {
-        if attr.path().is_ident("uses") {
+        if attr.path().is_ident("wide") {
+            wide_mode = Some(match &attr.meta {
+                syn::Meta::Path(_) => wide::Mode::Translated,
+                syn::Meta::List(l) if l.tokens.to_string() == "per_lane" => wide::Mode::PerLane,
+                other => {
+                    push_err(syn::Error::new_spanned(
+                        other,
+                        "`#![wide]` translates the module to eight lanes, `#![wide(per_lane)]` \
+                         calls its scalar functions once per lane",
+                    ));
+                    continue;
+                }
+            });
+        } else if attr.path().is_ident("uses") {
             let parsed = attr.parse_args_with(
                 syn::punctuated::Punctuated::<syn::Path, syn::Token![,]>::parse_terminated,
             );
@@ -87,7 +102,8 @@ fn expand(input: Tokens) -> syn::Result<Tokens> {
         } else {
             push_err(syn::Error::new_spanned(
                 attr,
-                "the only inner attribute of a shader! module is `#![uses(path::to::shader_module, ..)]`",
+                "the inner attributes of a shader! module are `#![uses(path::to::shader_module, ..)]` \
+                 and `#![wide]` / `#![wide(per_lane)]`",
             ));
         }
     }
@@ -98,6 +114,17 @@ fn expand(input: Tokens) -> syn::Result<Tokens> {
     let mut referenced: Vec<String> = Vec::new();
     let mut vertex: Option<EntryInfo> = None;
     let mut fragment: Option<EntryInfo> = None;
+
+    let wide_module = match wide_mode {
+        Some(mode) => match wide::module(mode, &file.items, &uses) {
+            Ok(t) => t,
+            Err(e) => {
+                push_err(e);
+                Tokens::new()
+            }
+        },
+        None => Tokens::new(),
+    };
 
     for item in file.items {
         match item {
@@ -181,7 +208,7 @@ fn expand(input: Tokens) -> syn::Result<Tokens> {
     }
 
     let program = match (&vertex, &fragment) {
-        (Some(v), Some(f)) => match program_impl(v, f) {
+        (Some(v), Some(f)) => match program_impl(v, f, wide_mode == Some(wide::Mode::Translated)) {
             Ok(t) => t,
             Err(e) => {
                 push_err(e);
@@ -242,6 +269,8 @@ fn expand(input: Tokens) -> syn::Result<Tokens> {
         }
 
         #program
+
+        #wide_module
     })
 }
 
@@ -500,7 +529,7 @@ fn function(
     Ok((tokens, entry))
 }
 
-fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
+fn program_impl(v: &EntryInfo, f: &EntryInfo, wide: bool) -> syn::Result<Tokens> {
     if !v.textures.is_empty() {
         return Err(syn::Error::new_spanned(
             &v.name,
@@ -584,6 +613,37 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
     } else {
         Tokens::new()
     };
+    let lanes = if wide {
+        if f.takes_input {
+            return Err(syn::Error::new_spanned(
+                &f.name,
+                "a `#![wide]` fragment stage does not take a `FragmentInput` yet; \
+                 leave the module scalar or drop the parameter",
+            ));
+        }
+        let wargs = args(f, quote!(varyings), quote!(shadow_maps));
+        quote! {
+            const WIDE: bool = true;
+            #[inline(always)]
+            #[allow(unused_variables)]
+            fn fragment_lanes(
+                frame: &::shaders::FrameUniforms,
+                instance: &::shaders::InstanceUniforms,
+                params: &Self::Params,
+                textures: &[::std::sync::Arc<::shaders::Texture>],
+                shadow_maps: &::shaders::shadow::ShadowMaps,
+                varyings: &[Self::Varyings; ::shaders::wide::LANES],
+                inputs: &[::shaders::FragmentInput; ::shaders::wide::LANES],
+            ) -> [::shaders::typed_math::Color<::shaders::typed_math::LinearRgba>; ::shaders::wide::LANES] {
+                let varyings = <Self::Varyings as ::shaders::wide::Collect>::collect(
+                    |k| varyings[k % ::shaders::wide::LANES],
+                );
+                ::shaders::wide::widen(self::wide::#fname_tokens(#(#wargs),*)).to_array()
+            }
+        }
+    } else {
+        Tokens::new()
+    };
     let (vname, fname) = (&v.name, &f.name);
     let (vwgsl, fwgsl) = (ident(&vname.to_string()), ident(&fname.to_string()));
     let textures = &f.textures;
@@ -642,6 +702,7 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo) -> syn::Result<Tokens> {
                 self::#fname(#(#fargs),*)
             }
             #with_shadows
+            #lanes
         }
     })
 }

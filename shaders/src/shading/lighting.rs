@@ -4,6 +4,7 @@
 
 crate::shader! {
     #![uses(crate::shadow)]
+    #![wide]
     use typed_math::{Color, LinearRgb, Normal3, Point3, Vec3, World};
     use crate::shader_ops::prelude::*;
     use crate::shadow::{shadow_visibility, ShadowMaps};

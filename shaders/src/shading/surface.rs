@@ -3,6 +3,7 @@
 //! colour.
 
 crate::shader! {
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba, Normal3, Point2, Point3, World};
     use crate::shader_ops::prelude::*;
     use crate::{InstanceUniforms, Uv, Vertex};

@@ -1,0 +1,186 @@
+//! The eight-lane fragment stages of the `#![wide]` built-in models give
+//! the scalar stages' bits in every lane: random and hostile varyings
+//! (zero, NaN and infinite normals and positions), the three light kinds,
+//! one to four lights, and batches of every length through the erased
+//! interface the CPU backend uses (the last group padded).
+
+use proptest::prelude::*;
+use shaders::layout::GpuNormalMatrix;
+use shaders::program::Varyings as _;
+use shaders::shading::{SurfaceVaryings, blinn_phong, lambert};
+use shaders::shadow::ShadowMaps;
+use shaders::uniforms::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
+use shaders::wide::LANES;
+use shaders::{
+    FragmentInput, FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, NoParams, Program,
+    Shading,
+};
+use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Vec3, World};
+
+fn light(kind: u32, v: [f32; 6], intensity: f32) -> LightUniform {
+    LightUniform {
+        position: Point3::new(v[0], v[1], v[2]),
+        kind,
+        to_light: Vec3::new(v[3], v[4], v[5]),
+        intensity,
+        color: Color::<LinearRgb>::new(1.0, 0.8, 0.6),
+        _pad: 0.0,
+        spot_cos_outer: 0.7,
+        spot_cos_inner: 0.9,
+        shadow: shaders::shadow::NO_SHADOW,
+        _pad_spot: 0.0,
+    }
+}
+
+fn frame(lights: &[LightUniform]) -> FrameUniforms {
+    let mut slots = [<LightUniform as bytemuck::Zeroable>::zeroed(); MAX_LIGHTS];
+    slots[..lights.len()].copy_from_slice(lights);
+    FrameUniforms {
+        world_to_clip: Mat4::IDENTITY,
+        camera_position: Point3::new(0.5, 1.0, 4.0),
+        light_count: lights.len() as u32,
+        ambient: Color::<LinearRgb>::new(0.05, 0.06, 0.07),
+        _pad: 0.0,
+        lights: slots,
+        exposure_scale: 1.0,
+        tone_mapping: shaders::tone::TONE_NONE,
+        light_kinds: lights.iter().fold(0, |kinds, l| kinds | 1 << l.kind),
+        _pad_tone1: 0.0,
+        shadow_count: 0,
+        _pad_shadow0: 0.0,
+        _pad_shadow1: 0.0,
+        _pad_shadow2: 0.0,
+        shadows: [bytemuck::Zeroable::zeroed(); shaders::shadow::MAX_SHADOW_MAPS],
+    }
+}
+
+fn instance() -> InstanceUniforms {
+    InstanceUniforms {
+        model_to_clip: Mat4::IDENTITY,
+        model_to_world: Mat4::IDENTITY,
+        normal_matrix: GpuNormalMatrix::from(
+            Mat4::<Model, World>::IDENTITY.normal_matrix().unwrap(),
+        ),
+        base_color: Color::<LinearRgba>::new(0.8, 0.4, 0.2, 0.9),
+        specular: Color::<LinearRgb>::new(0.5, 0.5, 0.5),
+        shininess: 24.0,
+    }
+}
+
+/// Mostly ordinary components, sometimes zero, NaN or infinite.
+fn component() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        8 => -4.0f32..4.0,
+        1 => Just(0.0f32),
+        1 => prop_oneof![Just(f32::NAN), Just(f32::INFINITY), Just(-f32::INFINITY), Just(-0.0)],
+    ]
+}
+
+fn varyings() -> impl Strategy<Value = SurfaceVaryings> {
+    (
+        proptest::array::uniform3(component()),
+        proptest::array::uniform3(component()),
+        0.0f32..1.0,
+    )
+        .prop_map(|(p, n, c)| SurfaceVaryings {
+            world_position: Point3::new(p[0], p[1], p[2]),
+            world_normal: Normal3::from_glam(glam::Vec3::from_array(n)),
+            uv: Point2::new(0.25, 0.75),
+            color: Color::<LinearRgba>::new(c, 1.0 - c, 0.5, 1.0),
+        })
+}
+
+fn lights() -> impl Strategy<Value = Vec<LightUniform>> {
+    proptest::collection::vec(
+        (
+            prop_oneof![Just(LIGHT_DIRECTIONAL), Just(LIGHT_POINT), Just(LIGHT_SPOT)],
+            proptest::array::uniform6(-3.0f32..3.0),
+            0.1f32..3.0,
+        )
+            .prop_map(|(kind, v, i)| light(kind, v, i)),
+        1..=4,
+    )
+}
+
+fn same(a: Color<LinearRgba>, b: Color<LinearRgba>) -> bool {
+    a.to_array()
+        .iter()
+        .zip(b.to_array())
+        .all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()))
+}
+
+fn input() -> FragmentInput {
+    FragmentInput {
+        position: Point2::new(0.5, 0.5),
+        depth: 0.5,
+        front_facing: true,
+    }
+}
+
+fn check_lanes<P: Program<Params = NoParams, Varyings = SurfaceVaryings>>(
+    frame: &FrameUniforms,
+    vs: &[SurfaceVaryings; LANES],
+) -> Result<(), TestCaseError> {
+    assert!(P::WIDE, "{} should be a #![wide] program", P::NAME);
+    let inst = instance();
+    let inputs = [input(); LANES];
+    let wide = P::fragment_lanes(frame, &inst, &NoParams, &[], &ShadowMaps::NONE, vs, &inputs);
+    for k in 0..LANES {
+        let scalar = P::fragment_with_shadows(
+            frame,
+            &inst,
+            &NoParams,
+            &[],
+            &ShadowMaps::NONE,
+            &vs[k],
+            &inputs[k],
+        );
+        prop_assert!(
+            same(wide[k], scalar),
+            "{} lane {k}: wide {:?}, scalar {:?}",
+            P::NAME,
+            wide[k],
+            scalar
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn wide_lambert_and_blinn_phong_match_the_scalar_stages(
+        lights in lights(),
+        vs in proptest::collection::vec(varyings(), LANES),
+    ) {
+        let vs: [SurfaceVaryings; LANES] = core::array::from_fn(|k| vs[k]);
+        let frame = frame(&lights);
+        check_lanes::<lambert::Shader>(&frame, &vs)?;
+        check_lanes::<blinn_phong::Shader>(&frame, &vs)?;
+    }
+
+    #[test]
+    fn batches_of_any_length_shade_as_the_scalar_stage(
+        lights in lights(),
+        vs in proptest::collection::vec(varyings(), 1..=20),
+    ) {
+        let frame = frame(&lights);
+        let inst = instance();
+        let inputs = vec![input(); vs.len()];
+        let blocks: Vec<_> = vs.iter().map(|v| v.to_block()).collect();
+        for shading in [Shading::Lambert, Shading::BlinnPhong] {
+            let mut out = vec![Color::<LinearRgba>::TRANSPARENT; vs.len()];
+            shading.program().shade_fragments(&frame, &inst, &[], &[], &inputs, &blocks, &mut out);
+            for (i, (v, o)) in vs.iter().zip(&out).enumerate() {
+                let scalar = match shading {
+                    Shading::Lambert => <lambert::Shader as Program>::fragment(
+                        &frame, &inst, &NoParams, &[], v, &inputs[i]),
+                    _ => <blinn_phong::Shader as Program>::fragment(
+                        &frame, &inst, &NoParams, &[], v, &inputs[i]),
+                };
+                prop_assert!(same(*o, scalar), "{shading:?} fragment {i} of {}: {o:?} vs {scalar:?}", vs.len());
+            }
+        }
+    }
+}
