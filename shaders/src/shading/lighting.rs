@@ -131,7 +131,12 @@ crate::shader! {
         let count = scene_light_count(frame);
         for i in 0..count {
             let mut light = sample_light(frame, i, p);
-            if n.dot(light.to_light) > 0.0 {
+            // The map test first: it is the same for every fragment, so the
+            // CPU's eight-lane code skips the lookup for a light without a
+            // map (whose visibility is 1: the same bits either way).
+            let mapped = frame.lights[i.min(MAX_LIGHTS as u32 - 1) as usize].shadow
+                < scene_shadow_count(frame);
+            if mapped && n.dot(light.to_light) > 0.0 {
                 light.radiance *= shadow_visibility(frame, shadow_maps, i, p, n, light.to_light);
             }
             result = add_light(instance, result, light, n, to_eye, with_specular);

@@ -98,11 +98,11 @@ impl<T> Blend<bool> for T {
 impl<T: Scalar> Blend<Mask> for Wide<T> {
     #[inline(always)]
     fn blend(mask: Mask, new: Self, old: Self) -> Self {
-        let mut c = [[0.0; super::LANES]; 4];
-        for (j, out) in c.iter_mut().enumerate().take(T::N) {
+        let mut c = T::Soa::default();
+        for (j, out) in c.as_mut().iter_mut().enumerate() {
             *out = mask.select_words(new.component(j), old.component(j));
         }
-        Wide::from_component_lanes(c)
+        Wide::from_soa(c)
     }
 }
 

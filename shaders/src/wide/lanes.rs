@@ -16,6 +16,8 @@ use super::control::{Collect, ToWide};
 pub trait Scalar: Copy + 'static {
     /// The number of `f32` components (1 to 4).
     const N: usize;
+    /// [`N`](Scalar::N) components of [`LANES`] lanes: `[[f32; LANES]; N]`.
+    type Soa: Copy + Default + AsRef<[[f32; LANES]]> + AsMut<[[f32; LANES]]> + 'static;
     /// The components, unused ones zero.
     fn to_components(self) -> [f32; 4];
     /// The value of the first [`N`](Scalar::N) components.
@@ -24,6 +26,7 @@ pub trait Scalar: Copy + 'static {
 
 impl Scalar for f32 {
     const N: usize = 1;
+    type Soa = [[f32; LANES]; 1];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         [self, 0.0, 0.0, 0.0]
@@ -38,6 +41,7 @@ macro_rules! tagged_scalar {
     ($($ty:ident: $n:literal, $glam:ident;)*) => {$(
         impl<F: 'static> Scalar for $ty<F> {
             const N: usize = $n;
+            type Soa = [[f32; LANES]; $n];
             #[inline(always)]
             fn to_components(self) -> [f32; 4] {
                 let mut c = [0.0; 4];
@@ -66,6 +70,7 @@ tagged_scalar! {
 
 impl Scalar for Color<LinearRgb> {
     const N: usize = 3;
+    type Soa = [[f32; LANES]; 3];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         let [r, g, b] = self.to_array();
@@ -79,6 +84,7 @@ impl Scalar for Color<LinearRgb> {
 
 impl Scalar for Color<LinearRgba> {
     const N: usize = 4;
+    type Soa = [[f32; LANES]; 4];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         self.to_array()
@@ -135,12 +141,20 @@ scalar_uniform!(
 /// [`LANES`] values of `T`, component `j` of lane `k` at `c[j][k]`, so
 /// that an operation on one component of all lanes is one vector
 /// instruction.
-#[derive(Clone, Copy)]
 #[repr(C, align(32))]
-pub struct Wide<T> {
-    c: [[f32; LANES]; 4],
+pub struct Wide<T: Scalar> {
+    c: T::Soa,
     _t: PhantomData<fn() -> T>,
 }
+
+impl<T: Scalar> Clone for Wide<T> {
+    #[inline(always)]
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Scalar> Copy for Wide<T> {}
 
 impl<T: Scalar> core::fmt::Debug for Wide<T> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
@@ -155,23 +169,24 @@ impl<T: Scalar> Wide<T> {
     #[inline(always)]
     pub fn splat(v: T) -> Self {
         let s = v.to_components();
-        Self {
-            c: s.map(|x| [x; LANES]),
-            _t: PhantomData,
+        let mut c = T::Soa::default();
+        for (j, component) in c.as_mut().iter_mut().enumerate() {
+            *component = [s[j % 4]; LANES];
         }
+        Self::from_soa(c)
     }
 
     /// Lane `k` is `f(k)`.
     #[inline(always)]
     pub fn from_fn(mut f: impl FnMut(usize) -> T) -> Self {
-        let mut c = [[0.0; LANES]; 4];
+        let mut c = T::Soa::default();
         for k in 0..LANES {
             let s = f(k).to_components();
-            for (j, component) in c.iter_mut().enumerate().take(T::N) {
-                component[k] = s[j];
+            for (j, component) in c.as_mut().iter_mut().enumerate() {
+                component[k] = s[j % 4];
             }
         }
-        Self { c, _t: PhantomData }
+        Self::from_soa(c)
     }
 
     /// The value in lane `k` (`k < LANES`; a larger `k` reads lane
@@ -180,8 +195,8 @@ impl<T: Scalar> Wide<T> {
     pub fn lane(&self, k: usize) -> T {
         let k = k % LANES;
         let mut s = [0.0; 4];
-        for (j, x) in s.iter_mut().enumerate().take(T::N) {
-            *x = self.c[j][k];
+        for (x, component) in s.iter_mut().zip(self.c.as_ref()) {
+            *x = component[k];
         }
         T::from_components(s)
     }
@@ -198,15 +213,21 @@ impl<T: Scalar> Wide<T> {
         Wide::from_fn(|k| f(self.lane(k)))
     }
 
-    /// Component `j` of every lane.
+    /// Component `j` of every lane (zero past [`Scalar::N`]).
     #[inline(always)]
     pub(crate) fn component(&self, j: usize) -> [f32; LANES] {
-        self.c[j % 4]
+        self.c.as_ref().get(j).copied().unwrap_or([0.0; LANES])
     }
 
-    /// The value whose component `j` is `c[j]`.
+    /// The components of every lane.
     #[inline(always)]
-    pub(crate) fn from_component_lanes(c: [[f32; LANES]; 4]) -> Self {
+    pub(crate) fn soa(&self) -> &T::Soa {
+        &self.c
+    }
+
+    /// The value with these components.
+    #[inline(always)]
+    pub(crate) fn from_soa(c: T::Soa) -> Self {
         Self { c, _t: PhantomData }
     }
 }
@@ -281,15 +302,15 @@ where
             "a wide operator needs component-wise operands"
         );
     }
-    let mut c = [[0.0; LANES]; 4];
-    for (j, out) in c.iter_mut().enumerate().take(C::N) {
+    let mut c = C::Soa::default();
+    for (j, out) in c.as_mut().iter_mut().enumerate() {
         let x = a.components(if na == 1 { 0 } else { j });
         let y = b.components(if nb == 1 { 0 } else { j });
         for k in 0..LANES {
             out[k] = f(x[k], y[k]);
         }
     }
-    Wide::from_component_lanes(c)
+    Wide::from_soa(c)
 }
 
 macro_rules! binary_op {
@@ -395,12 +416,13 @@ where
                 "a wide negation is component-wise"
             )
         };
-        let mut c = self.c;
-        for component in c.iter_mut() {
-            for x in component.iter_mut() {
-                *x = -*x;
+        let mut c = <<A as Neg>::Output as Scalar>::Soa::default();
+        for (j, out) in c.as_mut().iter_mut().enumerate() {
+            let x = self.component(j);
+            for k in 0..LANES {
+                out[k] = -x[k];
             }
         }
-        Wide::from_component_lanes(c)
+        Wide::from_soa(c)
     }
 }

@@ -1,59 +1,79 @@
-//! The methods shader code calls, on wide values: each runs the scalar
-//! method on every lane (so it rounds exactly as the scalar code does) and
-//! takes uniform or wide arguments alike ([`Lanes`]).
+//! The methods shader code calls, on wide values, taking uniform or wide
+//! arguments alike ([`Lanes`]). Each computes what the scalar method
+//! computes on every lane: most run the scalar method per lane; those that
+//! only move components (`to_vec`, `without_alpha`, `a`, `x`) move them,
+//! and the dot product is written in glam's order of operations,
+//! `(x·x' + y·y') + z·z'` (the `wide` test checks both against the scalar
+//! code bit for bit).
 
 use typed_math::{
     Color, DotOperand, LinearRgb, LinearRgba, Normal3, Point2, Point3, TangentOperand, Vec2, Vec3,
 };
 
-use super::lanes::{Lanes, Wide};
+use super::LANES;
+use super::lanes::{Lanes, Scalar, Wide};
+
+/// `f` of each lane of one-component operands.
+#[inline(always)]
+fn lanewise<const M: usize>(args: [[f32; LANES]; M], f: impl Fn([f32; M]) -> f32) -> Wide<f32> {
+    let mut out = [0.0; LANES];
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = f(core::array::from_fn(|i| args[i][k]));
+    }
+    Wide::from_soa([out])
+}
 
 impl Wide<f32> {
     /// Square root per lane.
     #[inline(always)]
     pub fn sqrt(self) -> Self {
-        self.map(f32::sqrt)
+        lanewise([self.component(0)], |[x]| x.sqrt())
     }
     /// Absolute value per lane.
     #[inline(always)]
     pub fn abs(self) -> Self {
-        self.map(f32::abs)
+        lanewise([self.component(0)], |[x]| x.abs())
     }
     /// `floor` per lane.
     #[inline(always)]
     pub fn floor(self) -> Self {
-        self.map(f32::floor)
+        lanewise([self.component(0)], |[x]| x.floor())
     }
     /// `ceil` per lane.
     #[inline(always)]
     pub fn ceil(self) -> Self {
-        self.map(f32::ceil)
+        lanewise([self.component(0)], |[x]| x.ceil())
     }
     /// `exp` per lane.
     #[inline(always)]
     pub fn exp(self) -> Self {
-        self.map(f32::exp)
+        lanewise([self.component(0)], |[x]| x.exp())
     }
     /// `f32::max` per lane (a NaN operand gives the other).
     #[inline(always)]
     pub fn max<R: Lanes<Item = f32>>(self, other: R) -> Self {
-        Wide::from_fn(|k| self.lane(k).max(other.lane(k)))
+        lanewise([self.component(0), other.components(0)], |[x, y]| x.max(y))
     }
     /// `f32::min` per lane.
     #[inline(always)]
     pub fn min<R: Lanes<Item = f32>>(self, other: R) -> Self {
-        Wide::from_fn(|k| self.lane(k).min(other.lane(k)))
+        lanewise([self.component(0), other.components(0)], |[x, y]| x.min(y))
     }
     /// `f32::powf` per lane.
     #[inline(always)]
     pub fn powf<R: Lanes<Item = f32>>(self, exponent: R) -> Self {
-        Wide::from_fn(|k| self.lane(k).powf(exponent.lane(k)))
+        lanewise([self.component(0), exponent.components(0)], |[x, y]| {
+            x.powf(y)
+        })
     }
     /// `f32::clamp` per lane (the bounds are those of the scalar code,
     /// with its requirements).
     #[inline(always)]
     pub fn clamp<A: Lanes<Item = f32>, B: Lanes<Item = f32>>(self, min: A, max: B) -> Self {
-        Wide::from_fn(|k| self.lane(k).clamp(min.lane(k), max.lane(k)))
+        lanewise(
+            [self.component(0), min.components(0), max.components(0)],
+            |[x, lo, hi]| x.clamp(lo, hi),
+        )
     }
 }
 
@@ -64,9 +84,7 @@ macro_rules! component_access {
                 #[doc = concat!("The ", stringify!($c), " component of every lane.")]
                 #[inline(always)]
                 pub fn $c(self) -> Wide<f32> {
-                    let mut c = [[0.0; super::LANES]; 4];
-                    c[0] = self.component($j);
-                    Wide::from_component_lanes(c)
+                    Wide::from_soa([self.component($j)])
                 }
             )*
         }
@@ -81,29 +99,46 @@ component_access! {
     Normal3: x 0 y 1 z 2;
 }
 
+/// glam's `Vec3::dot`, `(x·x' + y·y') + z·z'`, on each lane.
+#[inline(always)]
+fn dot3(a: &[[f32; LANES]; 3], b: [[f32; LANES]; 3]) -> Wide<f32> {
+    let mut out = [0.0; LANES];
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = (a[0][k] * b[0][k]) + (a[1][k] * b[1][k]) + (a[2][k] * b[2][k]);
+    }
+    Wide::from_soa([out])
+}
+
 impl<F: 'static> Wide<Vec3<F>> {
-    /// Dot product per lane, with a vector, direction or normal.
+    /// Dot product per lane, with a vector or normal.
     #[inline(always)]
     pub fn dot<R: Lanes>(self, other: R) -> Wide<f32>
     where
-        R::Item: DotOperand<F>,
+        R::Item: DotOperand<F> + Scalar,
     {
-        Wide::from_fn(|k| self.lane(k).dot(other.lane(k)))
+        dot3(
+            self.soa(),
+            [
+                other.components(0),
+                other.components(1),
+                other.components(2),
+            ],
+        )
     }
     /// Cross product per lane.
     #[inline(always)]
     pub fn cross<R: Lanes<Item = Vec3<F>>>(self, other: R) -> Self {
         Wide::from_fn(|k| self.lane(k).cross(other.lane(k)))
     }
-    /// Length per lane.
+    /// Length per lane (`sqrt(v·v)`, as glam).
     #[inline(always)]
     pub fn length(self) -> Wide<f32> {
-        self.map(Vec3::length)
+        self.length_squared().sqrt()
     }
     /// Squared length per lane.
     #[inline(always)]
     pub fn length_squared(self) -> Wide<f32> {
-        self.map(Vec3::length_squared)
+        dot3(self.soa(), *self.soa())
     }
 }
 
@@ -121,24 +156,30 @@ impl<F: 'static> Wide<Vec2<F>> {
 }
 
 impl<F: 'static> Wide<Normal3<F>> {
-    /// Dot product per lane with a tangent-space operand (a vector or
-    /// direction).
+    /// Dot product per lane with a tangent-space operand (a vector).
     #[inline(always)]
     pub fn dot<R: Lanes>(self, other: R) -> Wide<f32>
     where
-        R::Item: TangentOperand<F>,
+        R::Item: TangentOperand<F> + Scalar,
     {
-        Wide::from_fn(|k| self.lane(k).dot(other.lane(k)))
+        dot3(
+            self.soa(),
+            [
+                other.components(0),
+                other.components(1),
+                other.components(2),
+            ],
+        )
     }
     /// Length per lane.
     #[inline(always)]
     pub fn length(self) -> Wide<f32> {
-        self.map(Normal3::length)
+        dot3(self.soa(), *self.soa()).sqrt()
     }
     /// The normals' components as vectors ([`NormalToVec`](crate::shader_ops::NormalToVec)).
     #[inline(always)]
     pub fn to_vec(self) -> Wide<Vec3<F>> {
-        self.map(|n| Vec3::from_glam(n.to_glam()))
+        Wide::from_soa(*self.soa())
     }
 }
 
@@ -146,7 +187,7 @@ impl<F: 'static> Wide<Point3<F>> {
     /// The points' offsets from the origin.
     #[inline(always)]
     pub fn to_vec(self) -> Wide<Vec3<F>> {
-        self.map(Point3::to_vec)
+        Wide::from_soa(*self.soa())
     }
     /// Distance per lane.
     #[inline(always)]
@@ -159,7 +200,7 @@ impl<F: 'static> Wide<Point2<F>> {
     /// The points' offsets from the origin.
     #[inline(always)]
     pub fn to_vec(self) -> Wide<Vec2<F>> {
-        self.map(Point2::to_vec)
+        Wide::from_soa(*self.soa())
     }
 }
 
@@ -167,27 +208,28 @@ impl Wide<Color<LinearRgba>> {
     /// The colours without alpha.
     #[inline(always)]
     pub fn without_alpha(self) -> Wide<Color<LinearRgb>> {
-        self.map(|c| c.without_alpha())
+        let [r, g, b, _] = *self.soa();
+        Wide::from_soa([r, g, b])
     }
     /// Alpha per lane.
     #[inline(always)]
     pub fn a(self) -> Wide<f32> {
-        self.map(|c| c.a())
+        Wide::from_soa([self.component(3)])
     }
     /// Red per lane.
     #[inline(always)]
     pub fn r(self) -> Wide<f32> {
-        self.map(|c| c.r())
+        Wide::from_soa([self.component(0)])
     }
     /// Green per lane.
     #[inline(always)]
     pub fn g(self) -> Wide<f32> {
-        self.map(|c| c.g())
+        Wide::from_soa([self.component(1)])
     }
     /// Blue per lane.
     #[inline(always)]
     pub fn b(self) -> Wide<f32> {
-        self.map(|c| c.b())
+        Wide::from_soa([self.component(2)])
     }
 }
 
@@ -195,21 +237,22 @@ impl Wide<Color<LinearRgb>> {
     /// The colours with alpha `a`.
     #[inline(always)]
     pub fn with_alpha<R: Lanes<Item = f32>>(self, a: R) -> Wide<Color<LinearRgba>> {
-        Wide::from_fn(|k| self.lane(k).with_alpha(a.lane(k)))
+        let [r, g, b] = *self.soa();
+        Wide::from_soa([r, g, b, a.components(0)])
     }
     /// Red per lane.
     #[inline(always)]
     pub fn r(self) -> Wide<f32> {
-        self.map(|c| c.r())
+        Wide::from_soa([self.component(0)])
     }
     /// Green per lane.
     #[inline(always)]
     pub fn g(self) -> Wide<f32> {
-        self.map(|c| c.g())
+        Wide::from_soa([self.component(1)])
     }
     /// Blue per lane.
     #[inline(always)]
     pub fn b(self) -> Wide<f32> {
-        self.map(|c| c.b())
+        Wide::from_soa([self.component(2)])
     }
 }
