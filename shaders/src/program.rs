@@ -233,8 +233,8 @@ pub trait Program: Send + Sync + 'static {
 
     /// The fragment stage on [`LANES`](crate::wide::LANES) fragments at
     /// once, lane `k` exactly
-    /// [`fragment_with_shadows`](Program::fragment_with_shadows) of
-    /// `varyings[k]` and `inputs[k]`. `shader!` implements it for
+    /// [`fragment_with_shadows`](Program::fragment_with_shadows) of the
+    /// varyings in block `varyings[k]` and `inputs[k]`. `shader!` implements it for
     /// `#![wide]` modules from the same source; the default shades the
     /// lanes one by one.
     #[allow(clippy::too_many_arguments)]
@@ -245,7 +245,7 @@ pub trait Program: Send + Sync + 'static {
         params: &Self::Params,
         textures: &[Arc<Texture>],
         shadow_maps: &ShadowMaps,
-        varyings: &[Self::Varyings; crate::wide::LANES],
+        varyings: &[VaryingBlock; crate::wide::LANES],
         inputs: &[FragmentInput; crate::wide::LANES],
     ) -> [Color<LinearRgba>; crate::wide::LANES] {
         core::array::from_fn(|k| {
@@ -255,7 +255,7 @@ pub trait Program: Send + Sync + 'static {
                 params,
                 textures,
                 shadow_maps,
-                &varyings[k],
+                &Self::Varyings::from_block(&varyings[k]),
                 &inputs[k],
             )
         })
@@ -576,8 +576,7 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
             let count = (n - start).min(LANES);
             let last = start + count - 1;
             let pick = |k: usize| (start + k).min(last);
-            let varyings: [P::Varyings; LANES] =
-                core::array::from_fn(|k| P::Varyings::from_block(&self.varyings[pick(k)]));
+            let varyings: [VaryingBlock; LANES] = core::array::from_fn(|k| self.varyings[pick(k)]);
             let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| self.inputs[pick(k)]);
             let colors = P::fragment_lanes(
                 self.frame,

@@ -124,7 +124,16 @@ fn check_lanes<P: Program<Params = NoParams, Varyings = SurfaceVaryings>>(
     assert!(P::WIDE, "{} should be a #![wide] program", P::NAME);
     let inst = instance();
     let inputs = [input(); LANES];
-    let wide = P::fragment_lanes(frame, &inst, &NoParams, &[], &ShadowMaps::NONE, vs, &inputs);
+    let blocks = vs.map(|v| v.to_block());
+    let wide = P::fragment_lanes(
+        frame,
+        &inst,
+        &NoParams,
+        &[],
+        &ShadowMaps::NONE,
+        &blocks,
+        &inputs,
+    );
     for k in 0..LANES {
         let scalar = P::fragment_with_shadows(
             frame,

@@ -632,11 +632,11 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo, wide: bool) -> syn::Result<Tokens>
                 params: &Self::Params,
                 textures: &[::std::sync::Arc<::shaders::Texture>],
                 shadow_maps: &::shaders::shadow::ShadowMaps,
-                varyings: &[Self::Varyings; ::shaders::wide::LANES],
+                varyings: &[::shaders::VaryingBlock; ::shaders::wide::LANES],
                 inputs: &[::shaders::FragmentInput; ::shaders::wide::LANES],
             ) -> [::shaders::typed_math::Color<::shaders::typed_math::LinearRgba>; ::shaders::wide::LANES] {
-                let varyings = <Self::Varyings as ::shaders::wide::Collect>::collect(
-                    |k| varyings[k % ::shaders::wide::LANES],
+                let varyings = <<Self::Varyings as ::shaders::wide::ToWide>::Wide as ::shaders::wide::FromFloats>::from_floats(
+                    &::shaders::wide::transpose_blocks(varyings),
                 );
                 ::shaders::wide::widen(self::wide::#fname_tokens(#(#wargs),*)).to_array()
             }

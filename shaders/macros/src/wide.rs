@@ -108,10 +108,10 @@ pub fn module(mode: Mode, items: &[Item], uses: &[syn::Path]) -> syn::Result<Tok
                     }
                 }
             }
-            Item::Struct(s) => structs.push(wide_struct(s)?),
+            Item::Struct(s) => structs.push(wide_struct(s, false)?),
             Item::Macro(m) => {
                 if let Some(s) = varyings_struct(m) {
-                    structs.push(wide_struct(&s)?);
+                    structs.push(wide_struct(&s, true)?);
                 }
             }
             Item::Fn(f) if !stays_scalar(f) => {
@@ -191,7 +191,7 @@ fn wide_type(ty: &Type) -> Tokens {
 
 /// The wide struct of `s` with its lane, widening, gathering and blending
 /// impls.
-fn wide_struct(s: &syn::ItemStruct) -> syn::Result<Tokens> {
+fn wide_struct(s: &syn::ItemStruct, varyings: bool) -> syn::Result<Tokens> {
     let syn::Fields::Named(fields) = &s.fields else {
         return err(s, "shader structs have named fields");
     };
@@ -205,7 +205,26 @@ fn wide_struct(s: &syn::ItemStruct) -> syn::Result<Tokens> {
         quote!(#(#fdocs)* pub #fname: #wty)
     });
     let doc = format!(" The eight-lane form of [`super::{name}`].");
+    let from_floats = if varyings {
+        let tys = fields.named.iter().map(|f| wide_type(&f.ty));
+        quote! {
+            impl ::shaders::wide::FromFloats for #name {
+                #[inline(always)]
+                fn from_floats(floats: &[[f32; ::shaders::wide::LANES]]) -> Self {
+                    #name {
+                        #(#names: <#tys as ::shaders::wide::FromFloats>::from_floats(
+                            floats.get(::core::mem::offset_of!(super::#name, #names) / 4..).unwrap_or(&[]),
+                        )),*
+                    }
+                }
+            }
+        }
+    } else {
+        quote!()
+    };
     Ok(quote! {
+        #from_floats
+
         #(#docs)*
         #[doc = ""]
         #[doc = #doc]

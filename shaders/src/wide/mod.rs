@@ -42,11 +42,13 @@
 //! ```
 
 mod control;
+mod gather;
 mod lanes;
 mod mask;
 mod methods;
 
 pub use control::{Blend, Collect, Condition, ToWide, and, any, blend, or, select, widen};
+pub use gather::{FromFloats, transpose_blocks};
 pub use lanes::{Lanes, Scalar, Wide, WideAdd, WideDiv, WideMul, WideSub, add, div, mul, sub};
 pub use mask::{Compare, Logic, Mask, eq, ge, gt, le, lt, ne};
 
