@@ -571,24 +571,40 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
             .len()
             .min(self.inputs.len())
             .min(self.varyings.len());
-        let mut start = 0;
-        while start < n {
-            let count = (n - start).min(LANES);
-            let last = start + count - 1;
-            let pick = |k: usize| (start + k).min(last);
-            let varyings: [VaryingBlock; LANES] = core::array::from_fn(|k| self.varyings[pick(k)]);
-            let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| self.inputs[pick(k)]);
-            let colors = P::fragment_lanes(
+        let shade = |varyings: &[VaryingBlock; LANES], inputs: &[FragmentInput; LANES]| {
+            P::fragment_lanes(
                 self.frame,
                 self.instance,
                 self.params,
                 self.textures,
                 self.shadow_maps,
-                &varyings,
-                &inputs,
-            );
-            self.out[start..start + count].copy_from_slice(&colors[..count]);
-            start += count;
+                varyings,
+                inputs,
+            )
+        };
+        let full = n / LANES * LANES;
+        let groups = self.out[..full]
+            .chunks_exact_mut(LANES)
+            .zip(self.varyings[..full].chunks_exact(LANES))
+            .zip(self.inputs[..full].chunks_exact(LANES));
+        for ((out, varyings), inputs) in groups {
+            // Fixed-size copies: the compiler moves registers, no calls.
+            let varyings: &[VaryingBlock; LANES] = varyings.try_into().unwrap_or(&[VaryingBlock::ZERO; LANES]);
+            let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| inputs[k % LANES]);
+            let colors = shade(varyings, &inputs);
+            for (o, c) in out.iter_mut().zip(colors) {
+                *o = c;
+            }
+        }
+        if full < n {
+            // The last group, padded with copies of its last fragment.
+            let pick = |k: usize| (full + k).min(n - 1);
+            let varyings: [VaryingBlock; LANES] = core::array::from_fn(|k| self.varyings[pick(k)]);
+            let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| self.inputs[pick(k)]);
+            let colors = shade(&varyings, &inputs);
+            for (o, c) in self.out[full..n].iter_mut().zip(colors) {
+                *o = c;
+            }
         }
     }
 }

@@ -638,7 +638,7 @@ fn program_impl(v: &EntryInfo, f: &EntryInfo, wide: bool) -> syn::Result<Tokens>
                 let varyings = <<Self::Varyings as ::shaders::wide::ToWide>::Wide as ::shaders::wide::FromFloats>::from_floats(
                     &::shaders::wide::transpose_blocks(varyings),
                 );
-                ::shaders::wide::widen(self::wide::#fname_tokens(#(#wargs),*)).to_array()
+                ::shaders::wide::colors_of(::shaders::wide::widen(self::wide::#fname_tokens(#(#wargs),*)))
             }
         }
     } else {

@@ -210,7 +210,7 @@ fn wide_struct(s: &syn::ItemStruct, varyings: bool) -> syn::Result<Tokens> {
         quote! {
             impl ::shaders::wide::FromFloats for #name {
                 #[inline(always)]
-                fn from_floats(floats: &[[f32; ::shaders::wide::LANES]]) -> Self {
+                fn from_floats(floats: &[::shaders::wide::F32x8]) -> Self {
                     #name {
                         #(#names: <#tys as ::shaders::wide::FromFloats>::from_floats(
                             floats.get(::core::mem::offset_of!(super::#name, #names) / 4..).unwrap_or(&[]),

@@ -6,23 +6,37 @@
 use crate::program::{MAX_VARYING_FLOATS, VaryingBlock};
 
 use super::LANES;
-use super::lanes::{Scalar, Wide};
+use super::lanes::{F32x8, Scalar, Wide};
 
-/// The floats of [`LANES`] varying blocks by float: `t[i][k]` is float `i`
-/// of block `k`.
+/// The floats of [`LANES`] varying blocks by float: lane `k` of `t[i]` is
+/// float `i` of block `k`.
 #[inline(always)]
-pub fn transpose_blocks(blocks: &[VaryingBlock; LANES]) -> [[f32; LANES]; MAX_VARYING_FLOATS] {
-    let mut t = [[0.0; LANES]; MAX_VARYING_FLOATS];
+pub fn transpose_blocks(blocks: &[VaryingBlock; LANES]) -> [F32x8; MAX_VARYING_FLOATS] {
+    let mut t = [F32x8::default(); MAX_VARYING_FLOATS];
     for chunk in 0..MAX_VARYING_FLOATS / 4 {
         for half in 0..LANES / 4 {
             let b = |i: usize| blocks[half * 4 + i].0[chunk];
             let m = glam::Mat4::from_cols(b(0), b(1), b(2), b(3)).transpose();
-            for (c, row) in m.to_cols_array_2d().iter().enumerate() {
-                t[chunk * 4 + c][half * 4..half * 4 + 4].copy_from_slice(row);
+            for c in 0..4 {
+                t[chunk * 4 + c].0[half] = m.col(c);
             }
         }
     }
     t
+}
+
+/// The colours of the lanes of `c`, by one transpose per four lanes.
+#[inline(always)]
+pub fn colors_of(
+    c: Wide<typed_math::Color<typed_math::LinearRgba>>,
+) -> [typed_math::Color<typed_math::LinearRgba>; LANES] {
+    let [r, g, b, a] = *c.soa();
+    let half = |h: usize| glam::Mat4::from_cols(r.0[h], g.0[h], b.0[h], a.0[h]).transpose();
+    let (lo, hi) = (half(0), half(1));
+    core::array::from_fn(|k| {
+        let m = if k < 4 { lo } else { hi };
+        typed_math::Color::<typed_math::LinearRgba>::from_glam(m.col(k % 4))
+    })
 }
 
 /// A wide value read from transposed varying floats ([`transpose_blocks`])
@@ -31,15 +45,15 @@ pub fn transpose_blocks(blocks: &[VaryingBlock; LANES]) -> [[f32; LANES]; MAX_VA
 pub trait FromFloats: Sized {
     /// The value whose first component is `floats[0]`, the next
     /// `floats[1]`, and so on (zero past the end).
-    fn from_floats(floats: &[[f32; LANES]]) -> Self;
+    fn from_floats(floats: &[F32x8]) -> Self;
 }
 
 impl<T: Scalar> FromFloats for Wide<T> {
     #[inline(always)]
-    fn from_floats(floats: &[[f32; LANES]]) -> Self {
+    fn from_floats(floats: &[F32x8]) -> Self {
         let mut c = T::Soa::default();
         for (j, component) in c.as_mut().iter_mut().enumerate() {
-            *component = floats.get(j).copied().unwrap_or([0.0; LANES]);
+            *component = floats.get(j).copied().unwrap_or_default();
         }
         Wide::from_soa(c)
     }

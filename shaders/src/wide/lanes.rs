@@ -6,8 +6,55 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use typed_math::{Color, LinearRgb, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3};
 
+use glam::Vec4;
+
 use super::LANES;
 use super::control::{Collect, ToWide};
+
+/// Eight `f32` lanes as two glam `Vec4`s. SSE vectors are what the
+/// compiler keeps in registers and operates on whole; an `[f32; 8]` would be
+/// split into eight scalars once the loops over it are unrolled, and
+/// rarely put back together.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct F32x8(pub(crate) [Vec4; 2]);
+
+impl F32x8 {
+    /// `x` in every lane.
+    #[inline(always)]
+    pub fn splat(x: f32) -> Self {
+        Self([Vec4::splat(x); 2])
+    }
+    /// The lanes of `a`.
+    #[inline(always)]
+    pub fn from_array(a: [f32; LANES]) -> Self {
+        Self([
+            Vec4::new(a[0], a[1], a[2], a[3]),
+            Vec4::new(a[4], a[5], a[6], a[7]),
+        ])
+    }
+    /// The lanes in order.
+    #[inline(always)]
+    pub fn to_array(self) -> [f32; LANES] {
+        let ([a, b, c, d], [e, f, g, h]) = (self.0[0].to_array(), self.0[1].to_array());
+        [a, b, c, d, e, f, g, h]
+    }
+    /// Lane `k % LANES`.
+    #[inline(always)]
+    pub fn get(self, k: usize) -> f32 {
+        self.to_array()[k % LANES]
+    }
+    /// `f` on both halves: a lane-wise glam operation.
+    #[inline(always)]
+    pub(crate) fn zip(self, o: Self, f: impl Fn(Vec4, Vec4) -> Vec4) -> Self {
+        Self([f(self.0[0], o.0[0]), f(self.0[1], o.0[1])])
+    }
+    /// The scalar `f` on each lane.
+    #[inline(always)]
+    pub(crate) fn map_lanes<const M: usize>(args: [Self; M], f: impl Fn([f32; M]) -> f32) -> Self {
+        let lanes = args.map(Self::to_array);
+        Self::from_array(core::array::from_fn(|k| f(core::array::from_fn(|i| lanes[i][k]))))
+    }
+}
 
 /// A shader value made of up to four `f32` components, which [`Wide`]
 /// stores lane by lane. Its arithmetic operators must be component-wise
@@ -16,8 +63,8 @@ use super::control::{Collect, ToWide};
 pub trait Scalar: Copy + 'static {
     /// The number of `f32` components (1 to 4).
     const N: usize;
-    /// [`N`](Scalar::N) components of [`LANES`] lanes: `[[f32; LANES]; N]`.
-    type Soa: Copy + Default + AsRef<[[f32; LANES]]> + AsMut<[[f32; LANES]]> + 'static;
+    /// [`N`](Scalar::N) components of [`LANES`] lanes: `[F32x8; N]`.
+    type Soa: Copy + Default + AsRef<[F32x8]> + AsMut<[F32x8]> + 'static;
     /// The components, unused ones zero.
     fn to_components(self) -> [f32; 4];
     /// The value of the first [`N`](Scalar::N) components.
@@ -26,7 +73,7 @@ pub trait Scalar: Copy + 'static {
 
 impl Scalar for f32 {
     const N: usize = 1;
-    type Soa = [[f32; LANES]; 1];
+    type Soa = [F32x8; 1];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         [self, 0.0, 0.0, 0.0]
@@ -41,7 +88,7 @@ macro_rules! tagged_scalar {
     ($($ty:ident: $n:literal, $glam:ident;)*) => {$(
         impl<F: 'static> Scalar for $ty<F> {
             const N: usize = $n;
-            type Soa = [[f32; LANES]; $n];
+            type Soa = [F32x8; $n];
             #[inline(always)]
             fn to_components(self) -> [f32; 4] {
                 let mut c = [0.0; 4];
@@ -70,7 +117,7 @@ tagged_scalar! {
 
 impl Scalar for Color<LinearRgb> {
     const N: usize = 3;
-    type Soa = [[f32; LANES]; 3];
+    type Soa = [F32x8; 3];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         let [r, g, b] = self.to_array();
@@ -84,7 +131,7 @@ impl Scalar for Color<LinearRgb> {
 
 impl Scalar for Color<LinearRgba> {
     const N: usize = 4;
-    type Soa = [[f32; LANES]; 4];
+    type Soa = [F32x8; 4];
     #[inline(always)]
     fn to_components(self) -> [f32; 4] {
         self.to_array()
@@ -107,8 +154,8 @@ macro_rules! scalar_uniform {
                 *self
             }
             #[inline(always)]
-            fn components(&self, j: usize) -> [f32; LANES] {
-                [self.to_components()[j % 4]; LANES]
+            fn components(&self, j: usize) -> F32x8 {
+                F32x8::splat(self.to_components()[j % 4])
             }
         }
         impl$(<$($g)*>)? ToWide for $ty {
@@ -171,7 +218,7 @@ impl<T: Scalar> Wide<T> {
         let s = v.to_components();
         let mut c = T::Soa::default();
         for (j, component) in c.as_mut().iter_mut().enumerate() {
-            *component = [s[j % 4]; LANES];
+            *component = F32x8::splat(s[j % 4]);
         }
         Self::from_soa(c)
     }
@@ -179,12 +226,10 @@ impl<T: Scalar> Wide<T> {
     /// Lane `k` is `f(k)`.
     #[inline(always)]
     pub fn from_fn(mut f: impl FnMut(usize) -> T) -> Self {
+        let values: [[f32; 4]; LANES] = core::array::from_fn(|k| f(k).to_components());
         let mut c = T::Soa::default();
-        for k in 0..LANES {
-            let s = f(k).to_components();
-            for (j, component) in c.as_mut().iter_mut().enumerate() {
-                component[k] = s[j % 4];
-            }
+        for (j, component) in c.as_mut().iter_mut().enumerate() {
+            *component = F32x8::from_array(core::array::from_fn(|k| values[k][j % 4]));
         }
         Self::from_soa(c)
     }
@@ -196,7 +241,7 @@ impl<T: Scalar> Wide<T> {
         let k = k % LANES;
         let mut s = [0.0; 4];
         for (x, component) in s.iter_mut().zip(self.c.as_ref()) {
-            *x = component[k];
+            *x = component.get(k);
         }
         T::from_components(s)
     }
@@ -215,8 +260,8 @@ impl<T: Scalar> Wide<T> {
 
     /// Component `j` of every lane (zero past [`Scalar::N`]).
     #[inline(always)]
-    pub(crate) fn component(&self, j: usize) -> [f32; LANES] {
-        self.c.as_ref().get(j).copied().unwrap_or([0.0; LANES])
+    pub(crate) fn component(&self, j: usize) -> F32x8 {
+        self.c.as_ref().get(j).copied().unwrap_or_default()
     }
 
     /// The components of every lane.
@@ -242,11 +287,11 @@ pub trait Lanes: Copy {
     fn lane(&self, k: usize) -> Self::Item;
     /// Component `j` of every lane (for [`Scalar`] items).
     #[inline(always)]
-    fn components(&self, j: usize) -> [f32; LANES]
+    fn components(&self, j: usize) -> F32x8
     where
         Self::Item: Scalar,
     {
-        core::array::from_fn(|k| self.lane(k).to_components()[j % 4])
+        F32x8::from_array(core::array::from_fn(|k| self.lane(k).to_components()[j % 4]))
     }
 }
 
@@ -257,7 +302,7 @@ impl<T: Scalar> Lanes for Wide<T> {
         Wide::lane(self, k)
     }
     #[inline(always)]
-    fn components(&self, j: usize) -> [f32; LANES] {
+    fn components(&self, j: usize) -> F32x8 {
         self.component(j)
     }
 }
@@ -286,7 +331,7 @@ impl<T: ?Sized> Lanes for &T {
 /// `a op b` for each component and lane, an operand with one component
 /// broadcast over the other's.
 #[inline(always)]
-fn componentwise<A, B, C>(a: A, b: B, f: impl Fn(f32, f32) -> f32) -> Wide<C>
+fn componentwise<A, B, C>(a: A, b: B, f: impl Fn(Vec4, Vec4) -> Vec4) -> Wide<C>
 where
     A: Lanes,
     B: Lanes,
@@ -306,9 +351,7 @@ where
     for (j, out) in c.as_mut().iter_mut().enumerate() {
         let x = a.components(if na == 1 { 0 } else { j });
         let y = b.components(if nb == 1 { 0 } else { j });
-        for k in 0..LANES {
-            out[k] = f(x[k], y[k]);
-        }
+        *out = x.zip(y, &f);
     }
     Wide::from_soa(c)
 }
@@ -418,10 +461,7 @@ where
         };
         let mut c = <<A as Neg>::Output as Scalar>::Soa::default();
         for (j, out) in c.as_mut().iter_mut().enumerate() {
-            let x = self.component(j);
-            for k in 0..LANES {
-                out[k] = -x[k];
-            }
+            *out = self.component(j).zip(F32x8::default(), |x, _| -x);
         }
         Wide::from_soa(c)
     }

@@ -3,19 +3,19 @@
 
 use core::ops::Not;
 
-use super::LANES;
-use super::lanes::{Lanes, Wide};
+use glam::{BVec4A, Vec4};
 
-/// A `bool` per lane, as all-ones or zero words (what a vector compare
-/// makes and a vector blend reads).
+use super::LANES;
+use super::lanes::{F32x8, Lanes, Wide};
+
+/// A `bool` per lane, as two glam `BVec4A` (SSE compare results, which
+/// a blend reads directly).
 #[derive(Clone, Copy, PartialEq, Eq)]
-pub struct Mask([i32; LANES]);
+pub struct Mask([BVec4A; 2]);
 
 impl core::fmt::Debug for Mask {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_list()
-            .entries((0..LANES).map(|k| self.lane(k)))
-            .finish()
+        f.debug_list().entries((0..LANES).map(|k| self.lane(k))).finish()
     }
 }
 
@@ -23,36 +23,45 @@ impl Mask {
     /// Lane `k` is `f(k)`.
     #[inline(always)]
     pub fn from_fn(mut f: impl FnMut(usize) -> bool) -> Self {
-        Self(core::array::from_fn(|k| -i32::from(f(k))))
+        let b: [bool; LANES] = core::array::from_fn(|k| f(k));
+        Self([
+            BVec4A::new(b[0], b[1], b[2], b[3]),
+            BVec4A::new(b[4], b[5], b[6], b[7]),
+        ])
     }
     /// `b` in every lane.
     #[inline(always)]
     pub fn splat(b: bool) -> Self {
-        Self([-i32::from(b); LANES])
+        Self([BVec4A::splat(b); 2])
     }
     /// Lane `k` (`k % LANES`).
     #[inline(always)]
     pub fn lane(&self, k: usize) -> bool {
-        self.0[k % LANES] != 0
+        let k = k % LANES;
+        self.0[k / 4].bitmask() >> (k % 4) & 1 != 0
     }
     /// Whether any lane is set.
     #[inline(always)]
     pub fn any(self) -> bool {
-        self.0.iter().fold(0, |a, &m| a | m) != 0
+        (self.0[0] | self.0[1]).any()
     }
     /// Whether every lane is set.
     #[inline(always)]
     pub fn all(self) -> bool {
-        self.0.iter().fold(-1, |a, &m| a & m) != 0
+        (self.0[0] & self.0[1]).all()
     }
-    /// `if lane set { a } else { b }` for each lane's words.
+    /// `if lane set { a } else { b }` for each lane.
     #[inline(always)]
-    pub(crate) fn select_words(self, a: [f32; LANES], b: [f32; LANES]) -> [f32; LANES] {
-        let mut out = [0.0; LANES];
-        for k in 0..LANES {
-            out[k] = if self.0[k] != 0 { a[k] } else { b[k] };
-        }
-        out
+    pub(crate) fn select_words(self, a: F32x8, b: F32x8) -> F32x8 {
+        F32x8([
+            Vec4::select(self.0[0], a.0[0], b.0[0]),
+            Vec4::select(self.0[1], a.0[1], b.0[1]),
+        ])
+    }
+    /// The mask of lane-wise glam comparison `f`.
+    #[inline(always)]
+    fn compare(a: F32x8, b: F32x8, f: impl Fn(Vec4, Vec4) -> BVec4A) -> Self {
+        Self([f(a.0[0], b.0[0]), f(a.0[1], b.0[1])])
     }
 }
 
@@ -68,7 +77,7 @@ impl Not for Mask {
     type Output = Mask;
     #[inline(always)]
     fn not(self) -> Mask {
-        Mask(self.0.map(|m| !m))
+        Mask([!self.0[0], !self.0[1]])
     }
 }
 
@@ -101,12 +110,12 @@ impl<R: Into<Mask>> Logic<R> for Mask {
     #[inline(always)]
     fn and(self, r: R) -> Mask {
         let r = r.into();
-        Mask(core::array::from_fn(|k| self.0[k] & r.0[k]))
+        Mask([self.0[0] & r.0[0], self.0[1] & r.0[1]])
     }
     #[inline(always)]
     fn or(self, r: R) -> Mask {
         let r = r.into();
-        Mask(core::array::from_fn(|k| self.0[k] | r.0[k]))
+        Mask([self.0[0] | r.0[0], self.0[1] | r.0[1]])
     }
 }
 
@@ -164,15 +173,17 @@ macro_rules! uniform_compare {
 }
 uniform_compare!(f32, u32, i32, bool);
 
+/// Wide comparisons with glam's SSE compares, which order NaN as the
+/// scalar operators do: `<`, `<=`, `>`, `>=`, `==` are false with a NaN
+/// operand, `!=` true.
 macro_rules! lane_compare {
-    ($($method:ident $op:tt),*) => {
+    ($($method:ident $glam:ident),*) => {
         impl<R: Lanes<Item = f32>> Compare<R> for Wide<f32> {
             type Output = Mask;
             $(
                 #[inline(always)]
                 fn $method(self, r: R) -> Mask {
-                    let (a, b) = (self.component(0), r.components(0));
-                    Mask::from_fn(|k| a[k] $op b[k])
+                    Mask::compare(self.component(0), r.components(0), Vec4::$glam)
                 }
             )*
         }
@@ -181,14 +192,13 @@ macro_rules! lane_compare {
             $(
                 #[inline(always)]
                 fn $method(self, r: Wide<f32>) -> Mask {
-                    let b = r.component(0);
-                    Mask::from_fn(|k| self $op b[k])
+                    Mask::compare(F32x8::splat(self), r.component(0), Vec4::$glam)
                 }
             )*
         }
     };
 }
-lane_compare!(lt <, le <=, gt >, ge >=, eq ==, ne !=);
+lane_compare!(lt cmplt, le cmple, gt cmpgt, ge cmpge, eq cmpeq, ne cmpne);
 
 macro_rules! compare_fn {
     ($($name:ident $doc:literal),*) => {$(

@@ -10,17 +10,12 @@ use typed_math::{
     Color, DotOperand, LinearRgb, LinearRgba, Normal3, Point2, Point3, TangentOperand, Vec2, Vec3,
 };
 
-use super::LANES;
-use super::lanes::{Lanes, Scalar, Wide};
+use super::lanes::{F32x8, Lanes, Scalar, Wide};
 
-/// `f` of each lane of one-component operands.
+/// The scalar `f` of each lane of one-component operands.
 #[inline(always)]
-fn lanewise<const M: usize>(args: [[f32; LANES]; M], f: impl Fn([f32; M]) -> f32) -> Wide<f32> {
-    let mut out = [0.0; LANES];
-    for (k, o) in out.iter_mut().enumerate() {
-        *o = f(core::array::from_fn(|i| args[i][k]));
-    }
-    Wide::from_soa([out])
+fn lanewise<const M: usize>(args: [F32x8; M], f: impl Fn([f32; M]) -> f32) -> Wide<f32> {
+    Wide::from_soa([F32x8::map_lanes(args, f)])
 }
 
 impl Wide<f32> {
@@ -101,12 +96,11 @@ component_access! {
 
 /// glam's `Vec3::dot`, `(x·x' + y·y') + z·z'`, on each lane.
 #[inline(always)]
-fn dot3(a: &[[f32; LANES]; 3], b: [[f32; LANES]; 3]) -> Wide<f32> {
-    let mut out = [0.0; LANES];
-    for (k, o) in out.iter_mut().enumerate() {
-        *o = (a[0][k] * b[0][k]) + (a[1][k] * b[1][k]) + (a[2][k] * b[2][k]);
-    }
-    Wide::from_soa([out])
+fn dot3(a: &[F32x8; 3], b: [F32x8; 3]) -> Wide<f32> {
+    let products: [F32x8; 3] = core::array::from_fn(|j| a[j].zip(b[j], |x, y| x * y));
+    Wide::from_soa([products[0]
+        .zip(products[1], |x, y| x + y)
+        .zip(products[2], |x, y| x + y)])
 }
 
 impl<F: 'static> Wide<Vec3<F>> {
