@@ -389,11 +389,37 @@ impl<P: Program> Erased<P> {
 
 /// Exposure and tone curve over a shaded batch, as the WGSL `fs_main`
 /// applies them to every fragment (skipped when both are the identity,
-/// so untoned scenes keep their bits).
+/// so untoned scenes keep their bits), eight fragments at a time
+/// ([`tone::wide`](crate::tone::wide)).
 fn tone_map_batch(frame: &FrameUniforms, out: &mut [Color<LinearRgba>]) {
     if frame.tone_mapping != crate::tone::TONE_NONE || frame.exposure_scale != 1.0 {
-        for o in out.iter_mut() {
-            *o = crate::tone::tone_map(frame, *o);
+        crate::cpu::run_wide(ToneLanes { frame, out });
+    }
+}
+
+/// [`tone_map_batch`]'s loop as a [`Kernel`](crate::cpu::Kernel): whole
+/// groups of [`LANES`](crate::wide::LANES) in lanes, the rest one by one
+/// (the same bits either way).
+struct ToneLanes<'a> {
+    frame: &'a FrameUniforms,
+    out: &'a mut [Color<LinearRgba>],
+}
+
+impl crate::cpu::Kernel for ToneLanes<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<A: crate::cpu::Arithmetic>(self) {
+        use crate::wide::LANES;
+        let mut groups = self.out.chunks_exact_mut(LANES);
+        for group in &mut groups {
+            if let Ok(group) = <&mut [Color<LinearRgba>; LANES]>::try_from(group) {
+                let toned =
+                    crate::tone::wide::tone_map(self.frame, crate::wide::wide_colors(group));
+                *group = crate::wide::colors_of(toned);
+            }
+        }
+        for o in groups.into_remainder() {
+            *o = crate::tone::tone_map(self.frame, *o);
         }
     }
 }
@@ -589,7 +615,8 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
             .zip(self.inputs[..full].chunks_exact(LANES));
         for ((out, varyings), inputs) in groups {
             // Fixed-size copies: the compiler moves registers, no calls.
-            let varyings: &[VaryingBlock; LANES] = varyings.try_into().unwrap_or(&[VaryingBlock::ZERO; LANES]);
+            let varyings: &[VaryingBlock; LANES] =
+                varyings.try_into().unwrap_or(&[VaryingBlock::ZERO; LANES]);
             let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| inputs[k % LANES]);
             let colors = shade(varyings, &inputs);
             for (o, c) in out.iter_mut().zip(colors) {

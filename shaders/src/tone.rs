@@ -66,6 +66,7 @@ pub fn exposure_scale(ev: f32) -> Result<f32, SceneError> {
 }
 
 crate::shader! {
+    #![wide]
     use typed_math::{Color, LinearRgb, LinearRgba};
     use crate::shader_ops::scene_tone_mapping;
     use crate::uniforms::FrameUniforms;

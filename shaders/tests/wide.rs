@@ -1,13 +1,14 @@
 //! The eight-lane fragment stages of the `#![wide]` built-in models give
 //! the scalar stages' bits in every lane: random and hostile varyings
 //! (zero, NaN and infinite normals and positions), the three light kinds,
-//! one to four lights, and batches of every length through the erased
-//! interface the CPU backend uses (the last group padded).
+//! one to four lights, the tone curves, and batches of every length
+//! through the erased interface the CPU backend uses (the last group
+//! padded).
 
 use proptest::prelude::*;
 use shaders::layout::GpuNormalMatrix;
 use shaders::program::Varyings as _;
-use shaders::shading::{SurfaceVaryings, blinn_phong, lambert};
+use shaders::shading::{SurfaceVaryings, blinn_phong, lambert, normals, unlit};
 use shaders::shadow::ShadowMaps;
 use shaders::uniforms::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 use shaders::wide::LANES;
@@ -159,7 +160,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
     #[test]
-    fn wide_lambert_and_blinn_phong_match_the_scalar_stages(
+    fn wide_built_in_models_match_the_scalar_stages(
         lights in lights(),
         vs in proptest::collection::vec(varyings(), LANES),
     ) {
@@ -167,6 +168,33 @@ proptest! {
         let frame = frame(&lights);
         check_lanes::<lambert::Shader>(&frame, &vs)?;
         check_lanes::<blinn_phong::Shader>(&frame, &vs)?;
+        check_lanes::<unlit::Shader>(&frame, &vs)?;
+        check_lanes::<normals::Shader>(&frame, &vs)?;
+    }
+
+    #[test]
+    fn wide_tone_mapping_matches_the_scalar_curve(
+        curve in prop_oneof![
+            Just(shaders::tone::TONE_NONE),
+            Just(shaders::tone::TONE_REINHARD),
+            Just(shaders::tone::TONE_ACES_FITTED),
+        ],
+        exposure in prop_oneof![Just(1.0f32), 0.01f32..16.0],
+        channels in proptest::collection::vec(proptest::array::uniform4(component()), LANES),
+    ) {
+        let mut frame = frame(&[]);
+        frame.tone_mapping = curve;
+        frame.exposure_scale = exposure;
+        let colors: [Color<LinearRgba>; LANES] =
+            core::array::from_fn(|k| Color::<LinearRgba>::from_array(channels[k]));
+        let wide = shaders::wide::colors_of(shaders::tone::wide::tone_map(
+            &frame,
+            shaders::wide::wide_colors(&colors),
+        ));
+        for k in 0..LANES {
+            let scalar = shaders::tone::tone_map(&frame, colors[k]);
+            prop_assert!(same(wide[k], scalar), "curve {curve} lane {k}: {:?} vs {scalar:?}", wide[k]);
+        }
     }
 
     #[test]
@@ -174,7 +202,11 @@ proptest! {
         lights in lights(),
         vs in proptest::collection::vec(varyings(), 1..=20),
     ) {
-        let frame = frame(&lights);
+        let mut frame = frame(&lights);
+        // Toned, so that the batch's tone pass (eight lanes and a scalar
+        // tail) is covered too.
+        frame.tone_mapping = shaders::tone::TONE_ACES_FITTED;
+        frame.exposure_scale = 0.75;
         let inst = instance();
         let inputs = vec![input(); vs.len()];
         let blocks: Vec<_> = vs.iter().map(|v| v.to_block()).collect();
@@ -182,12 +214,12 @@ proptest! {
             let mut out = vec![Color::<LinearRgba>::TRANSPARENT; vs.len()];
             shading.program().shade_fragments(&frame, &inst, &[], &[], &inputs, &blocks, &mut out);
             for (i, (v, o)) in vs.iter().zip(&out).enumerate() {
-                let scalar = match shading {
+                let scalar = shaders::tone::tone_map(&frame, match shading {
                     Shading::Lambert => <lambert::Shader as Program>::fragment(
                         &frame, &inst, &NoParams, &[], v, &inputs[i]),
                     _ => <blinn_phong::Shader as Program>::fragment(
                         &frame, &inst, &NoParams, &[], v, &inputs[i]),
-                };
+                });
                 prop_assert!(same(*o, scalar), "{shading:?} fragment {i} of {}: {o:?} vs {scalar:?}", vs.len());
             }
         }

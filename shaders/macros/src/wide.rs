@@ -7,7 +7,8 @@
 //! condition run their body when any lane takes it and blend each
 //! assignment under the condition, `if` expressions become `select`, and
 //! `let mut` locals, call arguments, struct fields and results are
-//! widened. Per-lane mode (`#![wide(per_lane)]`) wraps each scalar
+//! widened; associated functions of other types (constructors such as
+//! `Point2::new(u, v)`) run once per lane. Per-lane mode (`#![wide(per_lane)]`) wraps each scalar
 //! function in a loop over the lanes: any scalar code, at scalar speed.
 
 use proc_macro2::TokenStream as Tokens;
@@ -592,8 +593,23 @@ impl Cx<'_> {
                 let func = &call.func;
                 let wide = matches!(&*call.func, Expr::Path(p)
                     if p.path.get_ident().is_some_and(|i| self.wide_fns.contains(&i.to_string())));
+                let associated = matches!(&*call.func, Expr::Path(p)
+                    if p.qself.is_none() && p.path.segments.len() >= 2);
                 if wide {
                     quote!(#func(#(::shaders::wide::widen(#args)),*))
+                } else if associated && !args.is_empty() {
+                    // A constructor such as `Point2::new(u, v)` or
+                    // `Color::<LinearRgb>::new(r, g, b)`: run on each lane
+                    // (the arguments evaluated once, uniform ones repeated).
+                    let names: Vec<_> = (0..args.len())
+                        .map(|i| format_ident!("__arg{}", i))
+                        .collect();
+                    quote!({
+                        let (#(#names,)*) = (#(#args,)*);
+                        ::shaders::wide::Collect::collect(|__k| {
+                            #func(#(::shaders::wide::Lanes::lane(&#names, __k)),*)
+                        })
+                    })
                 } else {
                     quote!(#func(#(#args),*))
                 }

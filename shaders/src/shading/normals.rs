@@ -2,6 +2,7 @@
 
 crate::shader! {
     #![uses(super::surface, super::lighting)]
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba};
     use super::surface::{surface_vertex, SurfaceVaryings};
     use super::lighting::unit_normal;

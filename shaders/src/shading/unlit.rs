@@ -2,6 +2,7 @@
 
 crate::shader! {
     #![uses(super::surface)]
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba};
     use super::surface::{surface_vertex, SurfaceVaryings};
     use crate::{InstanceUniforms, Vertex};

@@ -39,6 +39,20 @@ pub fn colors_of(
     })
 }
 
+/// The colours `c` as one wide value, by one transpose per four lanes
+/// (the inverse of [`colors_of`]).
+#[inline(always)]
+pub fn wide_colors(
+    c: &[typed_math::Color<typed_math::LinearRgba>; LANES],
+) -> Wide<typed_math::Color<typed_math::LinearRgba>> {
+    let half = |h: usize| {
+        let col = |i: usize| c[h * 4 + i].to_glam();
+        glam::Mat4::from_cols(col(0), col(1), col(2), col(3)).transpose()
+    };
+    let (lo, hi) = (half(0), half(1));
+    Wide::from_soa(core::array::from_fn(|j| F32x8([lo.col(j), hi.col(j)])))
+}
+
 /// A wide value read from transposed varying floats ([`transpose_blocks`])
 /// at a float offset: implemented for [`Wide`] values and, by `shader!`,
 /// for the wide form of every `varyings!` struct of a `#![wide]` module.

@@ -52,7 +52,9 @@ impl F32x8 {
     #[inline(always)]
     pub(crate) fn map_lanes<const M: usize>(args: [Self; M], f: impl Fn([f32; M]) -> f32) -> Self {
         let lanes = args.map(Self::to_array);
-        Self::from_array(core::array::from_fn(|k| f(core::array::from_fn(|i| lanes[i][k]))))
+        Self::from_array(core::array::from_fn(|k| {
+            f(core::array::from_fn(|i| lanes[i][k]))
+        }))
     }
 }
 
@@ -291,7 +293,9 @@ pub trait Lanes: Copy {
     where
         Self::Item: Scalar,
     {
-        F32x8::from_array(core::array::from_fn(|k| self.lane(k).to_components()[j % 4]))
+        F32x8::from_array(core::array::from_fn(|k| {
+            self.lane(k).to_components()[j % 4]
+        }))
     }
 }
 

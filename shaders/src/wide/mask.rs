@@ -15,7 +15,9 @@ pub struct Mask([BVec4A; 2]);
 
 impl core::fmt::Debug for Mask {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_list().entries((0..LANES).map(|k| self.lane(k))).finish()
+        f.debug_list()
+            .entries((0..LANES).map(|k| self.lane(k)))
+            .finish()
     }
 }
 

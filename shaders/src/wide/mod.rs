@@ -48,8 +48,10 @@ mod mask;
 mod methods;
 
 pub use control::{Blend, Collect, Condition, ToWide, and, any, blend, or, select, widen};
-pub use gather::{FromFloats, colors_of, transpose_blocks};
-pub use lanes::{F32x8, Lanes, Scalar, Wide, WideAdd, WideDiv, WideMul, WideSub, add, div, mul, sub};
+pub use gather::{FromFloats, colors_of, transpose_blocks, wide_colors};
+pub use lanes::{
+    F32x8, Lanes, Scalar, Wide, WideAdd, WideDiv, WideMul, WideSub, add, div, mul, sub,
+};
 pub use mask::{Compare, Logic, Mask, eq, ge, gt, le, lt, ne};
 
 /// How many fragments a wide shader shades at once: one AVX2 register of
