@@ -153,6 +153,51 @@
 //! bindings, generics, integer overflow (Rust panics in debug builds where
 //! WGSL wraps).
 //!
+//! ## Eight fragments at once: `#![wide]`
+//!
+//! The CPU backend shades fragments in batches. A module marked
+//! `#![wide]` gets, from the same source, a `wide` submodule whose
+//! functions run on [`LANES`](crate::wide::LANES) fragments at once in
+//! SIMD lanes, and its program's batches are shaded eight at a time
+//! ([`Program::fragment_lanes`](crate::Program::fragment_lanes), compiled
+//! for AVX2 where the CPU has it). Every lane computes the bits the scalar
+//! stage computes, so images do not change; the built-in models are
+//! written this way. The [`wide`](crate::wide) module explains how.
+//!
+//! ```
+//! shaders::shader! {
+//!     #![wide]
+//!     /// `x` in `bands` steps, dark below −0.5.
+//!     pub fn band(x: f32, bands: f32) -> f32 {
+//!         let mut level = 0.0;
+//!         if x > 0.0 {
+//!             level = (x * bands).floor() / bands;
+//!         } else if x < -0.5 {
+//!             level = -0.25;
+//!         }
+//!         level
+//!     }
+//! }
+//! use shaders::wide::{Wide, widen};
+//! // Values become `Wide<T>` (bindings and integers stay as they are).
+//! let x = Wide::<f32>::from_fn(|k| k as f32 * 0.3 - 1.0);
+//! let wide = wide::band(x, widen(4.0f32));
+//! for k in 0..8 {
+//!     assert_eq!(wide.lane(k).to_bits(), band(x.lane(k), 4.0).to_bits());
+//! }
+//! ```
+//!
+//! Within the subset above, a `#![wide]` module may not use `while`,
+//! `break`, `continue` or `return` (a loop is a `for` over a range of
+//! uniform bounds, and a function ends with its value), and a fragment
+//! stage that takes a [`FragmentInput`](crate::FragmentInput) or samples
+//! textures stays scalar for now: each is a compile error at its span, and
+//! the module then stays without `#![wide]`. Functions of modules the
+//! module calls must be wide too: name them in `#![uses(..)]` and mark
+//! those modules `#![wide]`, or `#![wide(per_lane)]`, which wraps each
+//! scalar function in a loop over the lanes (any code, at scalar speed;
+//! the shadow lookup is written so).
+//!
 //! ## Errors
 //!
 //! A frame or colour-space mistake is a type error in the Rust, as

@@ -44,6 +44,11 @@ impl Wide<f32> {
     pub fn exp(self) -> Self {
         lanewise([self.component(0)], |[x]| x.exp())
     }
+    /// `atan2` per lane (`self` is y).
+    #[inline(always)]
+    pub fn atan2<R: Lanes<Item = f32>>(self, x: R) -> Self {
+        lanewise([self.component(0), x.components(0)], |[y, x]| y.atan2(x))
+    }
     /// `f32::max` per lane (a NaN operand gives the other).
     #[inline(always)]
     pub fn max<R: Lanes<Item = f32>>(self, other: R) -> Self {
@@ -71,6 +76,22 @@ impl Wide<f32> {
         )
     }
 }
+
+macro_rules! unary_f32 {
+    ($($name:ident)*) => {
+        impl Wide<f32> {
+            $(
+                #[doc = concat!("`f32::", stringify!($name), "` per lane.")]
+                #[inline(always)]
+                pub fn $name(self) -> Self {
+                    lanewise([self.component(0)], |[x]| x.$name())
+                }
+            )*
+        }
+    };
+}
+
+unary_f32!(exp2 ln log2 sin cos tan asin acos atan trunc fract recip);
 
 macro_rules! component_access {
     ($($ty:ident: $($c:ident $j:literal)*;)*) => {$(
@@ -134,6 +155,11 @@ impl<F: 'static> Wide<Vec3<F>> {
     pub fn length_squared(self) -> Wide<f32> {
         dot3(self.soa(), *self.soa())
     }
+    /// Component-wise product per lane.
+    #[inline(always)]
+    pub fn mul_elements<R: Lanes<Item = Vec3<F>>>(self, other: R) -> Self {
+        Wide::from_fn(|k| self.lane(k).mul_elements(other.lane(k)))
+    }
 }
 
 impl<F: 'static> Wide<Vec2<F>> {
@@ -187,6 +213,11 @@ impl<F: 'static> Wide<Point3<F>> {
     #[inline(always)]
     pub fn distance<R: Lanes<Item = Point3<F>>>(self, other: R) -> Wide<f32> {
         Wide::from_fn(|k| self.lane(k).distance(other.lane(k)))
+    }
+    /// Squared distance per lane.
+    #[inline(always)]
+    pub fn distance_squared<R: Lanes<Item = Point3<F>>>(self, other: R) -> Wide<f32> {
+        Wide::from_fn(|k| self.lane(k).distance_squared(other.lane(k)))
     }
 }
 
