@@ -24,8 +24,8 @@ impl core::fmt::Debug for Mask {
 impl Mask {
     /// Lane `k` is `f(k)`.
     #[inline(always)]
-    pub fn from_fn(mut f: impl FnMut(usize) -> bool) -> Self {
-        let b: [bool; LANES] = core::array::from_fn(|k| f(k));
+    pub fn from_fn(f: impl FnMut(usize) -> bool) -> Self {
+        let b: [bool; LANES] = core::array::from_fn(f);
         Self([
             BVec4A::new(b[0], b[1], b[2], b[3]),
             BVec4A::new(b[4], b[5], b[6], b[7]),
