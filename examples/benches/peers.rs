@@ -38,10 +38,13 @@
 //! backend's own overhead, against "GpuBackend" the price of the general
 //! shading model.
 //!
-//! Times: `SoftBackend` and `GpuBackend` "+ readback" are `Backend::render`,
-//! the image the caller receives; the minimal renderer "+ readback" maps a
-//! persistent buffer into a reused `Vec`. "render" columns submit the frame
-//! into a texture and wait for it, with no copy (`GpuBackend::render_to_view`).
+//! Times: `SoftBackend` and `GpuBackend` "+ readback" are
+//! `Backend::render_into`, the finished image in the caller's reused
+//! `Image` (as euc draws into its reused buffers and the minimal renderer
+//! "+ readback" maps a persistent buffer into a reused `Vec`; before
+//! 2026-12-16, part 2, they were `Backend::render`, a fresh `Image` per
+//! frame). "render" columns submit the frame into a texture and wait for
+//! it, with no copy (`GpuBackend::render_to_view`).
 
 #[path = "../../soft-raster/benches/common/mod.rs"]
 #[allow(dead_code)]
@@ -235,7 +238,7 @@ enum Peer {
     /// `GpuBackend::render_to_view` of the sphere drawn with the minimal
     /// renderer's shading as a program (`peers_gpu::bare_lambert`).
     GpuBare,
-    /// `GpuBackend::render`, with readback into an `Image`.
+    /// `GpuBackend::render_into`, with readback into a reused `Image`.
     GpuReadback,
     /// euc 0.5, one thread.
     Euc,
@@ -305,6 +308,9 @@ struct Renderers<'a> {
     /// Per-pixel agreement of the GPU images with `SoftBackend`'s, for the
     /// table: (share beyond 2/255, max difference) of lavapipe's reference.
     agreement: Option<(f64, u8)>,
+    /// The image `SoftBackend` renders into, reused from frame to frame as
+    /// euc's buffers and the minimal renderer's readback bytes are.
+    image: shaders::Image,
 }
 
 impl<'a> Renderers<'a> {
@@ -338,6 +344,7 @@ impl<'a> Renderers<'a> {
         #[cfg(feature = "gpu")]
         {
             let mut peers = peers_gpu::GpuPeers::new(gpu, scene, cell.sphere);
+            let ours_image = ours.clone();
             let ours = rgba(&ours);
             let mut agreement = None;
             for (name, image) in peers.images(scene) {
@@ -357,6 +364,7 @@ impl<'a> Renderers<'a> {
                 euc,
                 gpu: Some(peers),
                 agreement,
+                image: ours_image,
             }
         }
         #[cfg(not(feature = "gpu"))]
@@ -366,6 +374,7 @@ impl<'a> Renderers<'a> {
             soft2,
             euc,
             agreement: None,
+            image: ours,
         }
     }
 
@@ -375,11 +384,19 @@ impl<'a> Renderers<'a> {
         match peer {
             Peer::Euc => self.euc.as_mut().map(|e| time(|| e.render(), samples)),
             Peer::Soft1 => Some(time(
-                || drop(self.soft1.render(scene).expect("render")),
+                || {
+                    self.soft1
+                        .render_into(scene, &mut self.image)
+                        .expect("render")
+                },
                 samples,
             )),
             Peer::Soft2 => Some(time(
-                || drop(self.soft2.render(scene).expect("render")),
+                || {
+                    self.soft2
+                        .render_into(scene, &mut self.image)
+                        .expect("render")
+                },
                 samples,
             )),
             #[cfg(feature = "gpu")]

@@ -485,4 +485,19 @@ impl Backend for GpuBackend {
         }
         result
     }
+
+    fn render_into(&mut self, scene: &Scene, image: &mut Image) -> Result<(), GpuError> {
+        let result = self
+            .render_inner(scene, None, COLOR_FORMAT, true)
+            .and_then(|submission| {
+                self.offscreen
+                    .as_ref()
+                    .expect("rendered above")
+                    .read_into(&self.ctx, submission, image)
+            });
+        if result.is_err() {
+            self.forget_gpu_state();
+        }
+        result
+    }
 }

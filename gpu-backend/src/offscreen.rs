@@ -95,13 +95,14 @@ impl Offscreen {
         );
     }
 
-    /// Maps the readback buffer (after the copy was submitted) and removes
-    /// the row padding.
-    pub fn read(
+    /// Maps the readback buffer (after the copy was submitted) and hands
+    /// its bytes to `f`, unmapping it afterwards on every path.
+    fn with_mapped<T>(
         &self,
         ctx: &GpuContext,
         submission: wgpu::SubmissionIndex,
-    ) -> Result<Image, GpuError> {
+        f: impl FnOnce(&[u8]) -> Result<T, GpuError>,
+    ) -> Result<T, GpuError> {
         let slice = self.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |result| {
@@ -114,30 +115,60 @@ impl Offscreen {
                 "the buffer was not mapped after the frame finished: {e}"
             ))),
         });
-        let image = mapped.and_then(|()| {
+        let result = mapped.and_then(|()| {
             let view = slice
                 .get_mapped_range()
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
+            f(&view[..])
+        });
+        // Unmapped on every path, so that the next frame can copy into it.
+        self.readback.unmap();
+        result
+    }
+
+    /// Maps the readback buffer (after the copy was submitted) and removes
+    /// the row padding.
+    pub fn read(
+        &self,
+        ctx: &GpuContext,
+        submission: wgpu::SubmissionIndex,
+    ) -> Result<Image, GpuError> {
+        self.with_mapped(ctx, submission, |view| {
             let padded = padded_row_bytes(self.width) as usize;
             let row = self.width as usize * 4;
             if padded == row {
                 // Rows without padding (widths a multiple of 64): the
                 // mapped bytes are the image, copied once.
-                return Ok(Image::from_rgba8(self.width, self.height, &view[..])?);
+                return Ok(Image::from_rgba8(self.width, self.height, view)?);
             }
             // One fallible allocation: too little memory is an error.
             let mut image = Image::new(self.width, self.height, Color::<Srgba8>::TRANSPARENT)?;
-            for (dst, src) in image
-                .as_bytes_mut()
-                .chunks_exact_mut(row)
-                .zip(view.chunks_exact(padded))
-            {
-                dst.copy_from_slice(&src[..row]);
-            }
+            copy_rows(view, image.as_bytes_mut(), padded, row);
             Ok(image)
-        });
-        // Unmapped on every path, so that the next frame can copy into it.
-        self.readback.unmap();
-        image
+        })
+    }
+
+    /// [`read`](Offscreen::read) into `image`, resized and keeping its
+    /// memory.
+    pub fn read_into(
+        &self,
+        ctx: &GpuContext,
+        submission: wgpu::SubmissionIndex,
+        image: &mut Image,
+    ) -> Result<(), GpuError> {
+        self.with_mapped(ctx, submission, |view| {
+            image.resize(self.width, self.height)?;
+            let padded = padded_row_bytes(self.width) as usize;
+            copy_rows(view, image.as_bytes_mut(), padded, self.width as usize * 4);
+            Ok(())
+        })
+    }
+}
+
+/// Copies the `row` bytes of each `padded`-byte row of `from` into the
+/// tightly packed rows of `to`.
+fn copy_rows(from: &[u8], to: &mut [u8], padded: usize, row: usize) {
+    for (dst, src) in to.chunks_exact_mut(row).zip(from.chunks_exact(padded)) {
+        dst.copy_from_slice(&src[..row]);
     }
 }

@@ -539,3 +539,29 @@ fn alternating_scenes_each_get_their_own_uniforms() {
     // A fresh backend draws the second scene the same as the reused one.
     assert_eq!(self::gpu().render(&b).unwrap(), first_b);
 }
+
+#[test]
+fn render_into_matches_render_and_reuses_any_image() {
+    if skip_gpu() {
+        return;
+    }
+    let mut gpu = gpu();
+    let mut image = Image::new(3, 5, Color::<Srgba8>::new(9, 9, 9, 9)).expect("image");
+    // 64 is a width without row padding, 40 and 50 need it.
+    for size in [40u32, 64, 50] {
+        let mut scene = Scene::new(camera(size));
+        scene.add_light(Light::Directional {
+            direction: Dir3::new(Vec3::new(-1.0, -1.0, -1.0)).expect("direction"),
+            color: typed_math::linear_rgb(1.0, 1.0, 1.0),
+            intensity: 1.0,
+        });
+        scene.add(Instance {
+            mesh: quad(),
+            transform: Mat4::IDENTITY,
+            material: Material::new(Shading::Lambert, linear_rgba(0.8, 0.3, 0.2, 1.0)),
+        });
+        let expected = gpu.render(&scene).expect("render");
+        gpu.render_into(&scene, &mut image).expect("render_into");
+        assert_eq!(image, expected, "{size}×{size}");
+    }
+}

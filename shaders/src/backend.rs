@@ -18,4 +18,14 @@ pub trait Backend {
 
     /// Renders `scene` to an RGBA8 sRGB image the size of its camera.
     fn render(&mut self, scene: &Scene) -> Result<Image, Self::Error>;
+
+    /// [`render`](Backend::render) into `image`, resized to the camera and
+    /// keeping its memory where the backend can: a loop drawing frame
+    /// after frame then pays no allocation and no fresh, zeroed pages from
+    /// the operating system per frame (at 1080p 8 MB of them). The default
+    /// renders a new image and moves it in.
+    fn render_into(&mut self, scene: &Scene, image: &mut Image) -> Result<(), Self::Error> {
+        *image = self.render(scene)?;
+        Ok(())
+    }
 }

@@ -142,6 +142,34 @@ impl Image {
     pub fn height(&self) -> u32 {
         self.height
     }
+    /// Makes the image `width × height`, keeping its memory where it is
+    /// large enough: the pixels that fit keep their values, new ones are
+    /// transparent. For renderers that draw frame after frame into one
+    /// image ([`Backend::render_into`](crate::Backend::render_into)).
+    ///
+    /// ```
+    /// use shaders::Image;
+    /// use typed_math::{Color, Srgba8};
+    /// let mut img = Image::new(4, 4, Color::<Srgba8>::TRANSPARENT).unwrap();
+    /// img.resize(2, 8).unwrap();
+    /// assert_eq!((img.width(), img.height(), img.pixels().len()), (2, 8, 16));
+    /// assert!(img.resize(0, 8).is_err());
+    /// ```
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), ImageError> {
+        let n = check_size(width, height)?;
+        if let Some(more) = n.checked_sub(self.pixels.len()) {
+            self.pixels
+                .try_reserve_exact(more)
+                .map_err(|_| ImageError::OutOfMemory {
+                    width,
+                    height,
+                    bytes: (n as u64).saturating_mul(size_of::<Color<Srgba8>>() as u64),
+                })?;
+        }
+        self.pixels.resize(n, Color::<Srgba8>::TRANSPARENT);
+        (self.width, self.height) = (width, height);
+        Ok(())
+    }
     /// The pixels, row-major from the top-left.
     pub fn pixels(&self) -> &[Color<Srgba8>] {
         &self.pixels

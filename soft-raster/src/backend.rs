@@ -220,4 +220,8 @@ impl Backend for SoftBackend {
     fn render(&mut self, scene: &Scene) -> Result<Image, SoftError> {
         Ok(self.render_to_target(scene)?.to_image()?)
     }
+
+    fn render_into(&mut self, scene: &Scene, image: &mut Image) -> Result<(), SoftError> {
+        Ok(self.render_to_target(scene)?.write_image(image)?)
+    }
 }

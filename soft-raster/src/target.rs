@@ -380,7 +380,7 @@ impl Target {
     pub fn to_image(&self) -> Result<Image, ImageError> {
         let (width, height) = (self.width, self.height);
         let n = width as usize * height as usize;
-        // Filled row by row below, not first with a placeholder: the fill
+        // Filled run by run below, not first with a placeholder: the fill
         // was a pass over the image's memory of its own.
         let mut pixels = Vec::new();
         pixels
@@ -390,11 +390,47 @@ impl Target {
                 height,
                 bytes: (n as u64).saturating_mul(size_of::<Color<Srgba8>>() as u64),
             })?;
+        self.pixel_runs(|run| match run {
+            PixelRun::Copy(p) => pixels.extend_from_slice(p),
+            PixelRun::Repeat(p, count) => pixels.extend(core::iter::repeat_n(p, count)),
+        });
+        Image::from_pixels(width, height, pixels)
+    }
+
+    /// [`to_image`](Target::to_image) into `image`, resized to the target
+    /// and keeping its memory: a renderer drawing frame after frame into
+    /// one image pays no allocation and no fresh pages per frame.
+    pub fn write_image(&self, image: &mut Image) -> Result<(), ImageError> {
+        image.resize(self.width, self.height)?;
+        let out = image.pixels_mut();
+        let mut at = 0;
+        self.pixel_runs(|run| {
+            let count = match run {
+                PixelRun::Copy(p) => p.len(),
+                PixelRun::Repeat(_, count) => count,
+            };
+            // The runs cover the image exactly; `get_mut` keeps a mistake
+            // from panicking.
+            if let Some(dst) = out.get_mut(at..at + count) {
+                match run {
+                    PixelRun::Copy(p) => dst.copy_from_slice(p),
+                    PixelRun::Repeat(p, _) => dst.fill(p),
+                }
+            }
+            at += count;
+        });
+        Ok(())
+    }
+
+    /// The image's pixels in row-major order, as runs handed to `sink`.
+    fn pixel_runs(&self, mut sink: impl FnMut(PixelRun<'_>)) {
+        let (width, height) = (self.width, self.height);
         let srgba = |[r, g, b, a]: [u8; 4]| Color::<Srgba8>::new(r, g, b, a);
         if let ColorTiles::None = self.color {
             // No colour buffer (see `ColorFormat::DepthOnly`).
-            pixels.resize(n, Color::<Srgba8>::TRANSPARENT);
-            return Image::from_pixels(width, height, pixels);
+            let n = width as usize * height as usize;
+            sink(PixelRun::Repeat(Color::<Srgba8>::TRANSPARENT, n));
+            return;
         }
         if let (1, ColorTiles::Srgb8(px)) = (self.samples, &self.color) {
             // One sample, stored as the output bytes: copy each tile's row
@@ -409,12 +445,12 @@ impl Target {
                     let run = (TILE.min(width - x0)) as usize;
                     let from = self.offset(x0, y);
                     if self.is_stale(from) {
-                        pixels.extend(core::iter::repeat_n(srgba(clear), run));
+                        sink(PixelRun::Repeat(srgba(clear), run));
                     } else {
                         // The stored bytes are the pixels: a memcpy.
-                        pixels.extend_from_slice(Color::<Srgba8>::slice_from_storage(
+                        sink(PixelRun::Copy(Color::<Srgba8>::slice_from_storage(
                             &px[from..][..run],
-                        ));
+                        )));
                     }
                 }
             }
@@ -429,11 +465,10 @@ impl Target {
                         }
                         _ => encode_pixel(self.color_at(x, y).expect("inside")),
                     };
-                    pixels.push(srgba(p));
+                    sink(PixelRun::Repeat(srgba(p), 1));
                 }
             }
         }
-        Image::from_pixels(width, height, pixels)
     }
 
     /// Splits the target into independent mutable tiles, in tile order.
@@ -503,4 +538,13 @@ impl Target {
             ),
         }
     }
+}
+
+/// A run of output pixels ([`Target::to_image`], [`Target::write_image`]).
+#[derive(Clone, Copy)]
+enum PixelRun<'a> {
+    /// These pixels.
+    Copy(&'a [Color<Srgba8>]),
+    /// This pixel, this many times.
+    Repeat(Color<Srgba8>, usize),
 }

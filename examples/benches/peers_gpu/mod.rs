@@ -278,6 +278,8 @@ pub struct GpuPeers<'a> {
     /// The sphere drawn by `GpuBackend` with [`bare_lambert`].
     bare: Option<Scene>,
     bytes: Vec<u8>,
+    /// The image `GpuBackend` reads back into, reused like `bytes`.
+    image: shaders::Image,
 }
 
 /// `GpuBackend`'s colour format, which `render_to_view` draws into here.
@@ -321,6 +323,8 @@ impl<'a> GpuPeers<'a> {
             minimal: sphere.then(|| MinimalWgpu::new(scene)),
             bare,
             bytes: Vec::new(),
+            image: shaders::Image::new(w, h, typed_math::Color::<typed_math::Srgba8>::TRANSPARENT)
+                .expect("an image the camera's size"),
         }
     }
 
@@ -356,6 +360,7 @@ impl<'a> GpuPeers<'a> {
             minimal,
             bare,
             bytes,
+            image,
         } = self;
         let mut render_only = |scene: &Scene| {
             time(
@@ -378,7 +383,7 @@ impl<'a> GpuPeers<'a> {
             Peer::Gpu => Some(render_only(scene)),
             Peer::GpuBare => bare.as_ref().map(render_only),
             Peer::GpuReadback => Some(time(
-                || drop(shaders::Backend::render(*gpu, scene).expect("render")),
+                || shaders::Backend::render_into(*gpu, scene, image).expect("render"),
                 samples,
             )),
             Peer::Euc | Peer::Soft1 | Peer::Soft2 => None,
