@@ -1,5 +1,7 @@
 //! Three materials written outside the `shaders` crate, each once, in the
-//! shader subset: both backends render them unchanged.
+//! shader subset: both backends render them unchanged, and each module is
+//! `#![wide]`, so the CPU backend shades them eight fragments at a time
+//! with the scalar code's bits (`tests/materials.rs` checks every lane).
 //!
 //! - [`toon`]: banded diffuse light with a rim light;
 //! - [`wood`]: a procedural ring pattern computed in the shader, no texture;
@@ -18,7 +20,6 @@ use typed_math::{Dir3, Mat4, Model, Point3, Vec3, World, degs, linear_rgb, linea
 /// where the surface turns away from the eye.
 pub mod toon {
     use shaders::shader_ops::prelude::*;
-    use shaders::shading::lighting::{Lighting, light_surface, safe_normalize, unit_normal};
     use shaders::{FrameUniforms, InstanceUniforms, Vertex};
     use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba, Normal3, Point3, World};
 
@@ -44,6 +45,8 @@ pub mod toon {
 
     shaders::shader! {
         #![uses(shaders::shading::lighting)]
+        #![wide]
+        use shaders::shading::lighting::{Lighting, light_surface, safe_normalize, unit_normal};
 
         shaders::varyings! {
             /// Where the surface is and which way it faces.
@@ -97,7 +100,6 @@ pub mod toon {
 /// from the model-space position in the fragment stage, lit by Lambert.
 pub mod wood {
     use shaders::shader_ops::prelude::*;
-    use shaders::shading::lighting::{light_surface, unit_normal};
     use shaders::{FrameUniforms, InstanceUniforms, Vertex};
     use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba, Model, Normal3, Point3, World};
 
@@ -117,6 +119,8 @@ pub mod wood {
 
     shaders::shader! {
         #![uses(shaders::shading::lighting)]
+        #![wide]
+        use shaders::shading::lighting::{light_surface, unit_normal};
 
         shaders::varyings! {
             /// Model-space position (the pattern is fixed to the object) and
@@ -170,7 +174,6 @@ pub mod wood {
 /// Blinn–Phong highlights.
 pub mod wave {
     use shaders::shader_ops::prelude::*;
-    use shaders::shading::lighting::{light_surface, unit_normal};
     use shaders::{FrameUniforms, InstanceUniforms, Vertex};
     use typed_math::{ClipPoint, Color, LinearRgb, LinearRgba, Normal3, Point3, Vec3, World};
 
@@ -194,6 +197,8 @@ pub mod wave {
 
     shaders::shader! {
         #![uses(shaders::shading::lighting)]
+        #![wide]
+        use shaders::shading::lighting::{light_surface, unit_normal};
 
         shaders::varyings! {
             /// The displaced surface in world space.

@@ -181,3 +181,99 @@ fn lines_are_as_wide_as_asked_and_survive_the_near_plane() {
     let (image, clear) = render(&[behind], 2.0);
     assert!(image.pixels().iter().all(|p| *p == clear));
 }
+
+/// Every lane of a `#![wide]` user material's eight-lane stage against its
+/// scalar stage, bit for bit (NaN equal to NaN), on varyings of a
+/// pseudo-random stream with zeros, infinities and NaN mixed in, under
+/// the lights of its scene.
+fn lanes_match_scalar<P: Program>(scene: &shaders::Scene, params: P::Params) {
+    use shaders::program::Varyings as _;
+    use shaders::wide::LANES;
+    use shaders::{FragmentInput, VaryingBlock};
+    assert!(P::WIDE, "{} should be #![wide]", P::NAME);
+    let frame = scene.frame_uniforms().expect("frame");
+    let inst = scene
+        .instance_uniforms(frame.world_to_clip)
+        .expect("instances")[0];
+    let mut state = 0x9E37_79B9u32;
+    let mut float = || {
+        state ^= state << 13;
+        state ^= state >> 17;
+        state ^= state << 5;
+        match state % 23 {
+            0 => 0.0,
+            1 => f32::NAN,
+            2 => f32::INFINITY,
+            _ => (state >> 8) as f32 / (1u32 << 23) as f32 * 4.0 - 2.0,
+        }
+    };
+    let input = FragmentInput {
+        position: typed_math::Point2::new(0.5, 0.5),
+        depth: 0.5,
+        front_facing: true,
+    };
+    for _ in 0..64 {
+        let blocks: [VaryingBlock; LANES] = core::array::from_fn(|_| {
+            VaryingBlock(core::array::from_fn(|_| {
+                glam::Vec4::new(float(), float(), float(), float())
+            }))
+        });
+        let shadows = &shaders::shadow::ShadowMaps::NONE;
+        let wide = P::fragment_lanes(
+            &frame,
+            &inst,
+            &params,
+            &[],
+            shadows,
+            &blocks,
+            &[input; LANES],
+        );
+        for k in 0..LANES {
+            let v = P::Varyings::from_block(&blocks[k]);
+            let scalar = P::fragment(&frame, &inst, &params, &[], &v, &input);
+            let same = wide[k]
+                .to_array()
+                .iter()
+                .zip(scalar.to_array())
+                .all(|(a, b)| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()));
+            assert!(same, "{} lane {k}: {:?} vs {scalar:?}", P::NAME, wide[k]);
+        }
+    }
+}
+
+#[test]
+fn the_wide_user_materials_shade_every_lane_as_the_scalar_stage() {
+    use typed_math::{linear_rgb, linear_rgba};
+    lanes_match_scalar::<toon::Shader>(
+        &materials::toon_scene(64, 48).expect("scene"),
+        toon::ToonParams {
+            base: linear_rgba(0.9, 0.3, 0.2, 1.0),
+            rim_color: linear_rgb(0.2, 0.4, 1.0),
+            bands: 4.0,
+            rim_power: 3.0,
+            _pad0: 0.0,
+            _pad1: 0.0,
+            _pad2: 0.0,
+        },
+    );
+    lanes_match_scalar::<wood::Shader>(
+        &materials::wood_scene(64, 48).expect("scene"),
+        wood::WoodParams {
+            light: linear_rgb(0.75, 0.5, 0.28),
+            rings: 9.0,
+            dark: linear_rgb(0.35, 0.18, 0.07),
+            wobble: 0.35,
+        },
+    );
+    lanes_match_scalar::<wave::Shader>(
+        &materials::wave_scene(64, 48, 0.4).expect("scene"),
+        wave::WaveParams {
+            color: linear_rgb(0.05, 0.3, 0.45),
+            time: 0.4,
+            amplitude: 0.12,
+            wave_number: 4.0,
+            speed: 2.5,
+            _pad: 0.0,
+        },
+    );
+}
