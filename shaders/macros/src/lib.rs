@@ -9,7 +9,10 @@
 //! - `pub fn wgsl_functions()` and `pub fn wgsl_structs()`, the WGSL of the
 //!   module with that of the modules it names in `#![uses(..)]`;
 //! - with a `#[vertex]` and a `#[fragment]` function, `pub struct Shader`
-//!   implementing `shaders::Program`.
+//!   implementing `shaders::Program`;
+//! - with `#![wide]`, `pub mod wide`: the functions on eight fragments at
+//!   once in SIMD lanes, which `Program::fragment_lanes` runs (`wide.rs`);
+//!   with `#![wide(per_lane)]`, the scalar functions called once per lane.
 //!
 //! A construct outside the subset is a compile error at its span that says
 //! what is supported.
