@@ -397,14 +397,12 @@ macro_rules! binary_op {
 
         impl<A: Scalar, R: Lanes> $wide<R> for Wide<A>
         where
-            R::Item: Scalar,
-            A: $trait<R::Item>,
-            <A as $trait<R::Item>>::Output: Scalar,
+            Wide<A>: $trait<R>,
         {
-            type Output = Wide<<A as $trait<R::Item>>::Output>;
+            type Output = <Wide<A> as $trait<R>>::Output;
             #[inline(always)]
             fn $f(self, r: R) -> Self::Output {
-                componentwise(self, r, |x, y| x $op y)
+                $trait::$method(self, r)
             }
         }
 

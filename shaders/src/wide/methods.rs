@@ -115,6 +115,30 @@ component_access! {
     Normal3: x 0 y 1 z 2;
 }
 
+macro_rules! channel_access {
+    ($($space:ident)*) => {$(
+        impl Wide<Color<$space>> {
+            /// Red per lane.
+            #[inline(always)]
+            pub fn r(self) -> Wide<f32> {
+                Wide::from_soa([self.component(0)])
+            }
+            /// Green per lane.
+            #[inline(always)]
+            pub fn g(self) -> Wide<f32> {
+                Wide::from_soa([self.component(1)])
+            }
+            /// Blue per lane.
+            #[inline(always)]
+            pub fn b(self) -> Wide<f32> {
+                Wide::from_soa([self.component(2)])
+            }
+        }
+    )*};
+}
+
+channel_access!(LinearRgb LinearRgba);
+
 /// glam's `Vec3::dot`, `(x·x' + y·y') + z·z'`, on each lane.
 #[inline(always)]
 fn dot3(a: &[F32x8; 3], b: [F32x8; 3]) -> Wide<f32> {
@@ -124,6 +148,15 @@ fn dot3(a: &[F32x8; 3], b: [F32x8; 3]) -> Wide<f32> {
         .zip(products[2], |x, y| x + y)])
 }
 
+/// The three components of every lane of `r`.
+#[inline(always)]
+fn three<R: Lanes>(r: &R) -> [F32x8; 3]
+where
+    R::Item: Scalar,
+{
+    [r.components(0), r.components(1), r.components(2)]
+}
+
 impl<F: 'static> Wide<Vec3<F>> {
     /// Dot product per lane, with a vector or normal.
     #[inline(always)]
@@ -131,14 +164,7 @@ impl<F: 'static> Wide<Vec3<F>> {
     where
         R::Item: DotOperand<F> + Scalar,
     {
-        dot3(
-            self.soa(),
-            [
-                other.components(0),
-                other.components(1),
-                other.components(2),
-            ],
-        )
+        dot3(self.soa(), three(&other))
     }
     /// Cross product per lane.
     #[inline(always)]
@@ -182,14 +208,7 @@ impl<F: 'static> Wide<Normal3<F>> {
     where
         R::Item: TangentOperand<F> + Scalar,
     {
-        dot3(
-            self.soa(),
-            [
-                other.components(0),
-                other.components(1),
-                other.components(2),
-            ],
-        )
+        dot3(self.soa(), three(&other))
     }
     /// Length per lane.
     #[inline(always)]
@@ -241,21 +260,6 @@ impl Wide<Color<LinearRgba>> {
     pub fn a(self) -> Wide<f32> {
         Wide::from_soa([self.component(3)])
     }
-    /// Red per lane.
-    #[inline(always)]
-    pub fn r(self) -> Wide<f32> {
-        Wide::from_soa([self.component(0)])
-    }
-    /// Green per lane.
-    #[inline(always)]
-    pub fn g(self) -> Wide<f32> {
-        Wide::from_soa([self.component(1)])
-    }
-    /// Blue per lane.
-    #[inline(always)]
-    pub fn b(self) -> Wide<f32> {
-        Wide::from_soa([self.component(2)])
-    }
 }
 
 impl Wide<Color<LinearRgb>> {
@@ -264,20 +268,5 @@ impl Wide<Color<LinearRgb>> {
     pub fn with_alpha<R: Lanes<Item = f32>>(self, a: R) -> Wide<Color<LinearRgba>> {
         let [r, g, b] = *self.soa();
         Wide::from_soa([r, g, b, a.components(0)])
-    }
-    /// Red per lane.
-    #[inline(always)]
-    pub fn r(self) -> Wide<f32> {
-        Wide::from_soa([self.component(0)])
-    }
-    /// Green per lane.
-    #[inline(always)]
-    pub fn g(self) -> Wide<f32> {
-        Wide::from_soa([self.component(1)])
-    }
-    /// Blue per lane.
-    #[inline(always)]
-    pub fn b(self) -> Wide<f32> {
-        Wide::from_soa([self.component(2)])
     }
 }
