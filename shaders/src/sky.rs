@@ -39,6 +39,7 @@ use crate::texture::Texture;
 /// direction.
 pub mod program {
     crate::shader! {
+        #![wide]
         use typed_math::{ClipPoint, Color, LinearRgba, Point3, Vec3, World};
         use crate::cubemap::CubeTexture;
         use crate::shader_ops::prelude::*;

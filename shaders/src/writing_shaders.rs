@@ -190,9 +190,13 @@
 //! Within the subset above, a `#![wide]` module may not use `while`,
 //! `break`, `continue` or `return` (a loop is a `for` over a range of
 //! uniform bounds, and a function ends with its value), and a fragment
-//! stage that takes a [`FragmentInput`](crate::FragmentInput) or samples
-//! textures stays scalar for now: each is a compile error at its span, and
-//! the module then stays without `#![wide]`. Functions of modules the
+//! stage that takes a [`FragmentInput`](crate::FragmentInput) stays scalar
+//! for now: each is a compile error at its span, and the module then stays
+//! without `#![wide]`. Texture and cube-map lookups (`texture.sample(uv)`)
+//! and constructors (`Point2::new(u, v)`) run once per lane inside the
+//! wide code; batches whose textures read mip levels need each 2 × 2
+//! quad's derivatives and are shaded by the scalar stage
+//! ([`derivatives`](crate::derivatives)). Functions of modules the
 //! module calls must be wide too: name them in `#![uses(..)]` and mark
 //! those modules `#![wide]`, or `#![wide(per_lane)]`, which wraps each
 //! scalar function in a loop over the lanes (any code, at scalar speed;

@@ -8,15 +8,22 @@
 use proptest::prelude::*;
 use shaders::layout::GpuNormalMatrix;
 use shaders::program::Varyings as _;
-use shaders::shading::{SurfaceVaryings, blinn_phong, lambert, normals, unlit};
+use std::sync::Arc;
+
+use shaders::cubemap::CubeTexture;
+use shaders::shading::{
+    SurfaceVaryings, blinn_phong, lambert, normals, reflective, sprite, text, textured, unlit,
+};
 use shaders::shadow::ShadowMaps;
 use shaders::uniforms::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 use shaders::wide::LANES;
 use shaders::{
-    FragmentInput, FrameUniforms, InstanceUniforms, LightUniform, MAX_LIGHTS, NoParams, Program,
-    Shading,
+    AddressMode, FilterMode, FragmentInput, FrameUniforms, Image, InstanceUniforms, LightUniform,
+    MAX_LIGHTS, NoParams, Program, Shading, Texture, VaryingBlock,
 };
-use typed_math::{Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Vec3, World};
+use typed_math::{
+    Color, LinearRgb, LinearRgba, Mat4, Model, Normal3, Point2, Point3, Srgba8, Vec3, World,
+};
 
 fn light(kind: u32, v: [f32; 6], intensity: f32) -> LightUniform {
     LightUniform {
@@ -118,31 +125,35 @@ fn input() -> FragmentInput {
     }
 }
 
-fn check_lanes<P: Program<Params = NoParams, Varyings = SurfaceVaryings>>(
+/// Lane by lane, `P`'s eight-lane stage against its scalar stage on the
+/// varyings in `blocks` (any floats are some program's varyings).
+fn check_lanes<P: Program>(
     frame: &FrameUniforms,
-    vs: &[SurfaceVaryings; LANES],
+    params: &P::Params,
+    textures: &[Arc<Texture>],
+    blocks: &[VaryingBlock; LANES],
 ) -> Result<(), TestCaseError> {
     assert!(P::WIDE, "{} should be a #![wide] program", P::NAME);
     let inst = instance();
     let inputs = [input(); LANES];
-    let blocks = vs.map(|v| v.to_block());
     let wide = P::fragment_lanes(
         frame,
         &inst,
-        &NoParams,
-        &[],
+        params,
+        textures,
         &ShadowMaps::NONE,
-        &blocks,
+        blocks,
         &inputs,
     );
     for k in 0..LANES {
+        let v = P::Varyings::from_block(&blocks[k]);
         let scalar = P::fragment_with_shadows(
             frame,
             &inst,
-            &NoParams,
-            &[],
+            params,
+            textures,
             &ShadowMaps::NONE,
-            &vs[k],
+            &v,
             &inputs[k],
         );
         prop_assert!(
@@ -156,6 +167,24 @@ fn check_lanes<P: Program<Params = NoParams, Varyings = SurfaceVaryings>>(
     Ok(())
 }
 
+/// A 4 × 4 bilinear, repeating texture of distinct texels.
+fn texture() -> Arc<Texture> {
+    let pixels = (0..16u8)
+        .map(|i| Color::<Srgba8>::new(i * 16, 255 - i * 16, i * 7, 128 + i * 8))
+        .collect();
+    let image = Image::from_pixels(4, 4, pixels).expect("4 × 4");
+    Arc::new(Texture::new(image, FilterMode::Bilinear, AddressMode::Repeat).expect("texture"))
+}
+
+/// A cube map whose faces differ.
+fn cube() -> Arc<Texture> {
+    let face = |i: u8| {
+        Image::new(2, 2, Color::<Srgba8>::new(40 * i, 200 - 30 * i, 90, 255)).expect("face")
+    };
+    let faces = [face(0), face(1), face(2), face(3), face(4), face(5)];
+    Arc::new(Texture::from_cube(CubeTexture::new(faces).expect("cube")).expect("texture"))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
@@ -164,12 +193,20 @@ proptest! {
         lights in lights(),
         vs in proptest::collection::vec(varyings(), LANES),
     ) {
-        let vs: [SurfaceVaryings; LANES] = core::array::from_fn(|k| vs[k]);
+        let blocks: [VaryingBlock; LANES] = core::array::from_fn(|k| vs[k].to_block());
         let frame = frame(&lights);
-        check_lanes::<lambert::Shader>(&frame, &vs)?;
-        check_lanes::<blinn_phong::Shader>(&frame, &vs)?;
-        check_lanes::<unlit::Shader>(&frame, &vs)?;
-        check_lanes::<normals::Shader>(&frame, &vs)?;
+        check_lanes::<lambert::Shader>(&frame, &NoParams, &[], &blocks)?;
+        check_lanes::<blinn_phong::Shader>(&frame, &NoParams, &[], &blocks)?;
+        check_lanes::<unlit::Shader>(&frame, &NoParams, &[], &blocks)?;
+        check_lanes::<normals::Shader>(&frame, &NoParams, &[], &blocks)?;
+        let (tex, env) = (texture(), cube());
+        check_lanes::<textured::Shader>(&frame, &NoParams, &[tex.clone()], &blocks)?;
+        check_lanes::<sprite::Shader>(&frame, &NoParams, &[tex.clone()], &blocks)?;
+        let text_params = text::TextParams { width: 64.0, height: 32.0 };
+        check_lanes::<text::Shader>(&frame, &text_params, &[tex], &blocks)?;
+        let reflection = reflective::ReflectionParams { strength: 0.6, _pad0: 0.0, _pad1: 0.0, _pad2: 0.0 };
+        check_lanes::<reflective::Shader>(&frame, &reflection, &[env.clone()], &blocks)?;
+        check_lanes::<shaders::sky::program::Shader>(&frame, &NoParams, &[env], &blocks)?;
     }
 
     #[test]

@@ -8,7 +8,8 @@
 //! assignment under the condition, `if` expressions become `select`, and
 //! `let mut` locals, call arguments, struct fields and results are
 //! widened; associated functions of other types (constructors such as
-//! `Point2::new(u, v)`) run once per lane. Per-lane mode (`#![wide(per_lane)]`) wraps each scalar
+//! `Point2::new(u, v)`) and methods of bindings (`texture.sample(uv)`) run
+//! once per lane. Per-lane mode (`#![wide(per_lane)]`) wraps each scalar
 //! function in a loop over the lanes: any scalar code, at scalar speed.
 
 use proc_macro2::TokenStream as Tokens;
@@ -334,10 +335,17 @@ fn per_lane_fn(f: &ItemFn) -> syn::Result<Tokens> {
 
 fn translated_fn(f: &ItemFn, wide_fns: &[String], wide_structs: &[String]) -> syn::Result<Tokens> {
     let sig = signature(f)?;
-    let head = sig.tokens;
+    let head = sig.tokens.clone();
+    let bindings = sig
+        .args
+        .iter()
+        .filter(|(_, by_ref)| *by_ref)
+        .map(|(name, _)| name.to_string())
+        .collect();
     let mut cx = Cx {
         wide_fns,
         wide_structs,
+        bindings,
         next: 0,
     };
     let body = cx.block(&f.block, &Ctx::Top, true)?;
@@ -347,6 +355,9 @@ fn translated_fn(f: &ItemFn, wide_fns: &[String], wide_structs: &[String]) -> sy
 struct Cx<'a> {
     wide_fns: &'a [String],
     wide_structs: &'a [String],
+    /// The function's reference parameters: bindings, the same for every
+    /// lane (textures, shadow maps, uniform blocks).
+    bindings: Vec<String>,
     next: usize,
 }
 
@@ -618,7 +629,24 @@ impl Cx<'_> {
                 let recv = self.expr(&m.receiver)?;
                 let args = self.exprs(&m.args)?;
                 let (method, turbofish) = (&m.method, &m.turbofish);
-                quote!(#recv.#method #turbofish (#(#args),*))
+                let on_binding = matches!(&*m.receiver, Expr::Path(p)
+                    if p.path.get_ident().is_some_and(|i| self.bindings.contains(&i.to_string())));
+                if on_binding && !args.is_empty() {
+                    // A lookup in a binding (`texture.sample(uv)`,
+                    // `shadow_maps.compare(..)`): the scalar lookup on each
+                    // lane, the arguments evaluated once.
+                    let names: Vec<_> = (0..args.len())
+                        .map(|i| format_ident!("__arg{}", i))
+                        .collect();
+                    quote!({
+                        let (#(#names,)*) = (#(#args,)*);
+                        ::shaders::wide::Collect::collect(|__k| {
+                            #recv.#method #turbofish (#(::shaders::wide::Lanes::lane(&#names, __k)),*)
+                        })
+                    })
+                } else {
+                    quote!(#recv.#method #turbofish (#(#args),*))
+                }
             }
             Expr::Struct(s) => {
                 let wide = s

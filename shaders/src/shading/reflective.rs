@@ -10,6 +10,7 @@ use crate::texture::Texture;
 
 crate::shader! {
     #![uses(super::surface, super::lighting)]
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba, Vec3, World};
     use super::surface::{surface_vertex, SurfaceVaryings};
     use super::lighting::{light_surface, safe_normalize, unit_normal};

@@ -2,6 +2,7 @@
 //! with alpha blending (see [`crate::sprites`]).
 
 crate::shader! {
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba, Point2};
     use crate::shader_ops::prelude::*;
     use crate::{InstanceUniforms, Texture, Uv, Vertex};

@@ -2,6 +2,7 @@
 //! pixels, sampled from the font atlas (see [`crate::text`]).
 
 crate::shader! {
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba, Point2};
     use crate::{Texture, Uv, Vertex};
 

@@ -2,6 +2,7 @@
 
 crate::shader! {
     #![uses(super::surface, super::lighting)]
+    #![wide]
     use typed_math::{ClipPoint, Color, LinearRgba};
     use super::surface::{surface_vertex, SurfaceVaryings};
     use super::lighting::{light_surface_shadowed, unit_normal};

@@ -249,6 +249,12 @@ impl<F: 'static> Wide<Point2<F>> {
 }
 
 impl Wide<Color<LinearRgba>> {
+    /// The colours with alpha replaced by `a`.
+    #[inline(always)]
+    pub fn with_alpha<R: Lanes<Item = f32>>(self, a: R) -> Self {
+        let [r, g, b, _] = *self.soa();
+        Wide::from_soa([r, g, b, a.components(0)])
+    }
     /// The colours without alpha.
     #[inline(always)]
     pub fn without_alpha(self) -> Wide<Color<LinearRgb>> {
