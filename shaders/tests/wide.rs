@@ -200,12 +200,12 @@ proptest! {
         check_lanes::<unlit::Shader>(&frame, &NoParams, &[], &blocks)?;
         check_lanes::<normals::Shader>(&frame, &NoParams, &[], &blocks)?;
         let (tex, env) = (texture(), cube());
-        check_lanes::<textured::Shader>(&frame, &NoParams, &[tex.clone()], &blocks)?;
-        check_lanes::<sprite::Shader>(&frame, &NoParams, &[tex.clone()], &blocks)?;
+        check_lanes::<textured::Shader>(&frame, &NoParams, std::slice::from_ref(&tex), &blocks)?;
+        check_lanes::<sprite::Shader>(&frame, &NoParams, std::slice::from_ref(&tex), &blocks)?;
         let text_params = text::TextParams { width: 64.0, height: 32.0 };
         check_lanes::<text::Shader>(&frame, &text_params, &[tex], &blocks)?;
         let reflection = reflective::ReflectionParams { strength: 0.6, _pad0: 0.0, _pad1: 0.0, _pad2: 0.0 };
-        check_lanes::<reflective::Shader>(&frame, &reflection, &[env.clone()], &blocks)?;
+        check_lanes::<reflective::Shader>(&frame, &reflection, std::slice::from_ref(&env), &blocks)?;
         check_lanes::<shaders::sky::program::Shader>(&frame, &NoParams, &[env], &blocks)?;
     }
 
