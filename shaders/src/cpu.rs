@@ -2,7 +2,9 @@
 //! lavapipe-compatible rasterization needs (a fused multiply-add and
 //! ties-to-even rounding), portable and in hardware, and the run-time
 //! selection of CPU features. This module holds the workspace's only
-//! `unsafe` call into code compiled for other CPU features ([`run`]).
+//! `unsafe` calls into code compiled for other CPU features: [`run`] and
+//! [`run_wide`], each after the run-time check of exactly the features
+//! its callee is compiled with.
 //!
 //! Crates are compiled for the x86-64 baseline (SSE2), where both
 //! operations are emulated ([`Portable`]). A [`Kernel`] is written once,

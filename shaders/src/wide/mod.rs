@@ -28,8 +28,10 @@
 //!   integers and loop counters are the same for every lane and keep their
 //!   scalar types; only values derived from the varyings are wide
 //!   ([`ToWide`] maps each scalar type to its wide form).
-//! - **Safe code only.** The lanes are plain arrays; the one `unsafe`
-//!   call, into the AVX2 build, is in [`cpu`](crate::cpu).
+//! - **Safe code only.** The lanes are pairs of glam `Vec4` (SSE vectors,
+//!   which the compiler keeps whole; `[f32; 8]` arrays were split into
+//!   scalars and were slower than the scalar code); the `unsafe` call into
+//!   the AVX2 build is in [`cpu`](crate::cpu).
 //!
 //! ```
 //! use shaders::wide::{Mask, Wide, blend, gt, widen};
