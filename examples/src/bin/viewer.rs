@@ -420,6 +420,9 @@ struct Viewer {
     presenter: Presenter,
     gpu: GpuBackend,
     soft: SoftBackend,
+    /// The image the CPU backend renders each frame into (its memory kept
+    /// from frame to frame, `Backend::render_into`).
+    cpu_image: Option<shaders::Image>,
     scene: Scene,
     scene_name: String,
     /// The car, in the `car` scene.
@@ -519,6 +522,7 @@ impl Viewer {
             presenter,
             gpu,
             soft: SoftBackend::new(),
+            cpu_image: None,
             scene,
             scene_name: options.scene.clone(),
             car,
@@ -707,12 +711,21 @@ impl Viewer {
                     .map_err(|e| e.to_string())?;
             }
             Which::Cpu => {
-                let image = self
-                    .soft
-                    .render(&scene)
-                    .map_err(|e| RenderError::from(e).to_string())?;
+                let image = match &mut self.cpu_image {
+                    Some(image) => {
+                        self.soft
+                            .render_into(&scene, image)
+                            .map_err(|e| RenderError::from(e).to_string())?;
+                        image
+                    }
+                    slot @ None => slot.insert(
+                        self.soft
+                            .render(&scene)
+                            .map_err(|e| RenderError::from(e).to_string())?,
+                    ),
+                };
                 self.presenter
-                    .draw_image(self.gpu.context(), &image, &frame)
+                    .draw_image(self.gpu.context(), image, &frame)
                     .map_err(|e| e.to_string())?;
             }
         }
