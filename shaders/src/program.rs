@@ -614,11 +614,12 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
             .zip(self.varyings[..full].chunks_exact(LANES))
             .zip(self.inputs[..full].chunks_exact(LANES));
         for ((out, varyings), inputs) in groups {
-            // Fixed-size copies: the compiler moves registers, no calls.
-            let varyings: &[VaryingBlock; LANES] =
-                varyings.try_into().unwrap_or(&[VaryingBlock::ZERO; LANES]);
-            let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| inputs[k % LANES]);
-            let colors = shade(varyings, &inputs);
+            // Fixed-size groups (chunks of exactly LANES, so the conversions
+            // always succeed): no copies, no variable-length `memcpy`.
+            let (Ok(varyings), Ok(inputs)) = (varyings.try_into(), inputs.try_into()) else {
+                continue;
+            };
+            let colors = shade(varyings, inputs);
             for (o, c) in out.iter_mut().zip(colors) {
                 *o = c;
             }

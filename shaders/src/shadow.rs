@@ -354,6 +354,20 @@ crate::shader! {
     /// surfaces would otherwise get a bias that detaches every shadow.
     pub const MAX_BIAS_SLOPE: f32 = 8.0;
 
+    /// The slot of light `light`'s shadow map in `frame.shadows`, at least
+    /// the frame's map count for a light without one (the index clamped
+    /// like WGSL's, so a bad one cannot panic on the CPU).
+    pub fn light_shadow_map(frame: &FrameUniforms, light: u32) -> u32 {
+        frame.lights[light.min(MAX_LIGHTS as u32 - 1) as usize].shadow
+    }
+
+    /// Whether light `light` casts shadows in this frame (has a map). The
+    /// same for every fragment: lighting tests it before the per-fragment
+    /// conditions, so lights without a map skip the lookup.
+    pub fn light_has_shadow_map(frame: &FrameUniforms, light: u32) -> bool {
+        light_shadow_map(frame, light) < scene_shadow_count(frame)
+    }
+
     /// How much of light `light` reaches world point `p` with unit normal
     /// `n`, `to_light` the unit direction to the light: 1 lit, 0 in shadow
     /// (steps in the [module docs](self)). Lights without a map give 1.
@@ -366,8 +380,7 @@ crate::shader! {
         n: Vec3<World>,
         to_light: Vec3<World>,
     ) -> f32 {
-        // Indices clamped like WGSL's, so a bad index cannot panic on the CPU.
-        let index = frame.lights[light.min(MAX_LIGHTS as u32 - 1) as usize].shadow;
+        let index = light_shadow_map(frame, light);
         let mut visibility = 1.0;
         if index < scene_shadow_count(frame) {
             let s = frame.shadows[index as usize];

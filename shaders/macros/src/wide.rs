@@ -54,6 +54,22 @@ pub fn varyings_struct(m: &syn::ItemMacro) -> Option<syn::ItemStruct> {
 fn stays_scalar(f: &ItemFn) -> bool {
     f.attrs.iter().any(|a| a.path().is_ident("vertex"))
         || matches!(&f.sig.output, ReturnType::Type(_, t) if matches!(**t, Type::Tuple(_)))
+        || uniform_signature(f)
+}
+
+/// Whether `f` takes only bindings and integers or `bool`s and returns an
+/// integer or `bool`: the same for every lane, so wide code calls the
+/// scalar function itself (a mask would be a `bool` widened for nothing).
+fn uniform_signature(f: &ItemFn) -> bool {
+    let uniform = |t: &Type| {
+        matches!(t, Type::Path(p) if p.qself.is_none()
+            && p.path.get_ident().is_some_and(|i| ["u32", "i32", "usize", "bool"].contains(&i.to_string().as_str())))
+    };
+    let params = f.sig.inputs.iter().all(|a| match a {
+        FnArg::Typed(pt) => matches!(*pt.ty, Type::Reference(_)) || uniform(&pt.ty),
+        FnArg::Receiver(_) => false,
+    });
+    params && matches!(&f.sig.output, ReturnType::Type(_, t) if uniform(t))
 }
 
 /// The `pub mod wide { .. }` of a module with these items.
@@ -77,62 +93,62 @@ pub fn module(mode: Mode, items: &[Item], uses: &[syn::Path]) -> syn::Result<Tok
             _ => {}
         }
     }
+    // Imports first, so that every function knows the wide names
+    // whatever the order of the items.
     for item in items {
-        match item {
-            Item::Use(u) => {
-                let mut flat = Vec::new();
-                flatten(&u.tree, &mut Vec::new(), &mut flat);
-                for (prefix, leaf) in flat {
-                    if !uses.contains(&prefix.join("::")) {
-                        continue;
+        let Item::Use(u) = item else { continue };
+        let mut flat = Vec::new();
+        flatten(&u.tree, &mut Vec::new(), &mut flat);
+        for (prefix, leaf) in flat {
+            if !uses.contains(&prefix.join("::")) {
+                continue;
+            }
+            let mut segs: Vec<syn::Ident> = Vec::new();
+            for (i, s) in prefix.iter().enumerate() {
+                match (i, s.as_str()) {
+                    (0, "super") => {
+                        segs.push(format_ident!("super"));
+                        segs.push(format_ident!("super"));
                     }
-                    let mut segs: Vec<syn::Ident> = Vec::new();
-                    for (i, s) in prefix.iter().enumerate() {
-                        match (i, s.as_str()) {
-                            (0, "super") => {
-                                segs.push(format_ident!("super"));
-                                segs.push(format_ident!("super"));
-                            }
-                            (0, "self") => segs.push(format_ident!("super")),
-                            _ => segs.push(format_ident!("{}", s)),
-                        }
-                    }
-                    match leaf {
-                        Leaf::Name(n) => {
-                            imported_names.push(n.to_string());
-                            imports.push(quote!(use #(#segs::)*wide::#n;));
-                        }
-                        Leaf::Rename(n, r) => {
-                            imported_names.push(r.to_string());
-                            imports.push(quote!(use #(#segs::)*wide::#n as #r;));
-                        }
-                        Leaf::Glob => imports.push(quote!(use #(#segs::)*wide::*;)),
-                    }
+                    (0, "self") => segs.push(format_ident!("super")),
+                    _ => segs.push(format_ident!("{}", s)),
                 }
             }
+            match leaf {
+                Leaf::Name(n) => {
+                    imported_names.push(n.to_string());
+                    imports.push(quote!(use #(#segs::)*wide::#n;));
+                }
+                Leaf::Rename(n, r) => {
+                    imported_names.push(r.to_string());
+                    imports.push(quote!(use #(#segs::)*wide::#n as #r;));
+                }
+                Leaf::Glob => imports.push(quote!(use #(#segs::)*wide::*;)),
+            }
+        }
+    }
+    let wide_fns: Vec<String> = local_fns.iter().chain(&imported_names).cloned().collect();
+    let wide_structs: Vec<String> = struct_names
+        .iter()
+        .chain(
+            imported_names
+                .iter()
+                .filter(|n| n.chars().next().is_some_and(char::is_uppercase)),
+        )
+        .cloned()
+        .collect();
+    for item in items {
+        match item {
             Item::Struct(s) => structs.push(wide_struct(s, false)?),
             Item::Macro(m) => {
                 if let Some(s) = varyings_struct(m) {
                     structs.push(wide_struct(&s, true)?);
                 }
             }
-            Item::Fn(f) if !stays_scalar(f) => {
-                let wide_fns: Vec<String> =
-                    local_fns.iter().chain(&imported_names).cloned().collect();
-                let wide_structs: Vec<String> = struct_names
-                    .iter()
-                    .chain(
-                        imported_names
-                            .iter()
-                            .filter(|n| n.chars().next().is_some_and(char::is_uppercase)),
-                    )
-                    .cloned()
-                    .collect();
-                fns.push(match mode {
-                    Mode::Translated => translated_fn(f, &wide_fns, &wide_structs)?,
-                    Mode::PerLane => per_lane_fn(f)?,
-                });
-            }
+            Item::Fn(f) if !stays_scalar(f) => fns.push(match mode {
+                Mode::Translated => translated_fn(f, &wide_fns, &wide_structs)?,
+                Mode::PerLane => per_lane_fn(f)?,
+            }),
             _ => {}
         }
     }
@@ -365,7 +381,8 @@ struct Cx<'a> {
 enum Ctx<'a> {
     /// Unconditionally.
     Top,
-    /// Under the mask variable, with the locals declared inside it.
+    /// Under the mask variable: assignments to values declared outside
+    /// the masked block are blended.
     Masked(&'a syn::Ident),
     /// Inside an `if` expression's branch: no assignments to outer values.
     Pure,
@@ -424,7 +441,7 @@ impl Cx<'_> {
             Stmt::Expr(e, semi) => {
                 let tail = tail && semi.is_none();
                 match e {
-                    Expr::If(i) if !tail => self.if_statement(i, ctx, locals),
+                    Expr::If(i) if !tail => self.if_statement(i, ctx),
                     Expr::Assign(a) => {
                         let value = self.expr(&a.right)?;
                         self.assign(&a.left, value, ctx, locals)
@@ -490,19 +507,13 @@ impl Cx<'_> {
         })
     }
 
-    fn if_statement(
-        &mut self,
-        i: &syn::ExprIf,
-        ctx: &Ctx,
-        locals: &[String],
-    ) -> syn::Result<Tokens> {
+    fn if_statement(&mut self, i: &syn::ExprIf, ctx: &Ctx) -> syn::Result<Tokens> {
         if matches!(ctx, Ctx::Pure) {
             return err(
                 i,
                 "an `if` statement inside an `if` expression is not supported",
             );
         }
-        let _ = locals;
         let cond = self.expr(&i.cond)?;
         let (c, m, e) = (self.fresh("c"), self.fresh("m"), self.fresh("e"));
         let under = |x: Tokens| match ctx {
@@ -516,7 +527,7 @@ impl Cx<'_> {
             Some((_, else_expr)) => {
                 let body = match &**else_expr {
                     Expr::Block(b) => self.block(&b.block, &Ctx::Masked(&e), false)?,
-                    Expr::If(inner) => self.if_statement(inner, &Ctx::Masked(&e), &[])?,
+                    Expr::If(inner) => self.if_statement(inner, &Ctx::Masked(&e))?,
                     other => return err(other, "an `else` takes a block"),
                 };
                 quote! {

@@ -7,7 +7,7 @@ crate::shader! {
     #![wide]
     use typed_math::{Color, LinearRgb, Normal3, Point3, Vec3, World};
     use crate::shader_ops::prelude::*;
-    use crate::shadow::{shadow_visibility, ShadowMaps};
+    use crate::shadow::{light_has_shadow_map, shadow_visibility, ShadowMaps};
     use crate::uniforms::{FrameUniforms, InstanceUniforms, LIGHT_POINT, LIGHT_SPOT, MAX_LIGHTS};
 
     /// The summed light arriving at a surface point.
@@ -134,9 +134,7 @@ crate::shader! {
             // The map test first: it is the same for every fragment, so the
             // CPU's eight-lane code skips the lookup for a light without a
             // map (whose visibility is 1: the same bits either way).
-            let mapped = frame.lights[i.min(MAX_LIGHTS as u32 - 1) as usize].shadow
-                < scene_shadow_count(frame);
-            if mapped && n.dot(light.to_light) > 0.0 {
+            if light_has_shadow_map(frame, i) && n.dot(light.to_light) > 0.0 {
                 light.radiance *= shadow_visibility(frame, shadow_maps, i, p, n, light.to_light);
             }
             result = add_light(instance, result, light, n, to_eye, with_specular);
