@@ -116,6 +116,11 @@ pub trait Arithmetic {
     /// `x` rounded to the nearest integer, ties to even (finite `x`, below
     /// 2^62 in magnitude).
     fn round_ties_even(x: f32) -> i64;
+    /// [`Arithmetic::fma`] on four lanes.
+    fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4;
+    /// Whether [`Arithmetic::fma`] is one instruction: then precomputing
+    /// part of a sum of products, to save the emulation work, does not pay.
+    const FUSED: bool;
 }
 
 /// The x86-64 baseline (SSE2): [`fma`] in f64 and the branch-free rounding
@@ -132,6 +137,11 @@ impl Arithmetic for Portable {
     fn round_ties_even(x: f32) -> i64 {
         round_ties_even_to_i64(x)
     }
+    #[inline(always)]
+    fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4 {
+        fma4(a, b, c)
+    }
+    const FUSED: bool = cfg!(target_feature = "fma");
 }
 
 /// One `vfmadd` and one `roundss` instruction, in code compiled with the
@@ -148,6 +158,14 @@ impl Arithmetic for FmaSse41 {
     fn round_ties_even(x: f32) -> i64 {
         x.round_ties_even() as i64
     }
+    #[inline(always)]
+    fn fma4(a: glam::Vec4, b: glam::Vec4, c: glam::Vec4) -> glam::Vec4 {
+        // Lane by lane: each `mul_add` is a `vfmadd` here, and the four
+        // become one.
+        let (a, b, c) = (a.to_array(), b.to_array(), c.to_array());
+        glam::Vec4::from_array(core::array::from_fn(|k| a[k].mul_add(b[k], c[k])))
+    }
+    const FUSED: bool = true;
 }
 
 /// Work generic over how the exact arithmetic is computed.
@@ -281,18 +299,22 @@ mod tests {
         }
     }
 
-    /// Sums fma and rounding over a stream with either arithmetic.
+    /// Fma (one lane and four), and rounding, over a stream with either
+    /// arithmetic.
     struct Sum<'a>(&'a [f32]);
     impl Kernel for Sum<'_> {
-        type Output = Vec<(u32, i64)>;
+        type Output = Vec<(u32, i64, [u32; 4])>;
         #[inline(always)]
         fn run<A: Arithmetic>(self) -> Self::Output {
             self.0
-                .windows(3)
+                .windows(12)
                 .map(|w| {
+                    let lanes = |i: usize| glam::Vec4::from_slice(&w[i..i + 4]);
+                    let four = A::fma4(lanes(0), lanes(4), lanes(8));
                     (
                         A::fma(w[0], w[1], w[2]).to_bits(),
                         A::round_ties_even(w[0] * 64.0),
+                        four.to_array().map(f32::to_bits),
                     )
                 })
                 .collect()

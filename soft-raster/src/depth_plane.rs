@@ -10,7 +10,7 @@
 //! of the triangle's clamped bounding box ([`DepthPlane::exact`]).
 
 use crate::target::TILE;
-use shaders::cpu::{fma, fma4, rounds_once};
+use shaders::cpu::{Arithmetic, Portable, fma, fma4, rounds_once};
 
 /// `z(x, y) = fma(dzdy, y − oy, fma(dzdx, x − ox, a0))`, with `(x, y)` on
 /// the setup's grid: pixel centres for one sample per pixel (pixel `i` at
@@ -103,7 +103,34 @@ impl DepthPlane {
     /// The depth at `(x, y)` on the setup's grid.
     #[inline(always)]
     pub(crate) fn at(&self, x: f32, y: f32) -> f32 {
-        fma(self.dzdy, y - self.oy, fma(self.dzdx, x - self.ox, self.a0))
+        self.at_with::<Portable>(x, y)
+    }
+
+    /// [`at`](Self::at) with arithmetic `A` (the same bits).
+    #[inline(always)]
+    pub(crate) fn at_with<A: Arithmetic>(&self, x: f32, y: f32) -> f32 {
+        A::fma(
+            self.dzdy,
+            y - self.oy,
+            A::fma(self.dzdx, x - self.ox, self.a0),
+        )
+    }
+
+    /// [`at`](Self::at) at columns `x .. x + 4` of row `y`, with arithmetic
+    /// `A`: where `A`'s FMA is one instruction this is cheaper than
+    /// [`DepthColumns`] (the same bits).
+    #[inline(always)]
+    pub(crate) fn at4_with<A: Arithmetic>(&self, x: u32, y: u32) -> glam::Vec4 {
+        let xs = glam::Vec4::new(x as f32, (x + 1) as f32, (x + 2) as f32, (x + 3) as f32);
+        A::fma4(
+            glam::Vec4::splat(self.dzdy),
+            glam::Vec4::splat(y as f32 - self.oy),
+            A::fma4(
+                glam::Vec4::splat(self.dzdx),
+                xs - glam::Vec4::splat(self.ox),
+                glam::Vec4::splat(self.a0),
+            ),
+        )
     }
 
     /// [`at`](Self::at) at four points (multisampling: a pixel's samples).
@@ -250,9 +277,52 @@ mod tests {
                 assert_eq!(four[x as usize - 1].to_bits(), at.to_bits());
             }
         }
+        // The fused span, with either arithmetic.
+        let fused = p.at4_with::<shaders::cpu::FmaSse41>(1, 9);
+        assert_eq!(
+            fused.to_array().map(f32::to_bits),
+            four.to_array().map(f32::to_bits)
+        );
+        let portable = p.at4_with::<Portable>(1, 9);
+        assert_eq!(
+            portable.to_array().map(f32::to_bits),
+            four.to_array().map(f32::to_bits)
+        );
         let four = p.at4(glam::Vec4::new(1.0, 2.0, 3.0, 4.0), 9.0);
         for (k, x) in [1.0, 2.0, 3.0, 4.0].into_iter().enumerate() {
             assert_eq!(four[k].to_bits(), p.at(x, 9.0).to_bits());
+        }
+    }
+
+    #[test]
+    fn every_span_evaluation_gives_the_bits_of_the_plane() {
+        let mut v = 0x2545_f491u32;
+        let mut next = move || {
+            v ^= v << 13;
+            v ^= v >> 17;
+            v ^= v << 5;
+            v as f32 / u32::MAX as f32
+        };
+        for _ in 0..2000 {
+            let plane = DepthPlane {
+                a0: next() * 2.0 - 0.5,
+                dzdx: (next() - 0.5) * 1e-2,
+                dzdy: (next() - 0.5) * 1e-2,
+                ox: (next() * 4096.0).floor(),
+                oy: (next() * 4096.0).floor(),
+            };
+            let (x0, y) = ((next() * 4000.0) as u32, (next() * 4000.0) as u32);
+            let columns = plane.columns(x0, x0 + TILE - 1);
+            let row = plane.row(y);
+            for x in (x0..x0 + TILE - 4).step_by(3) {
+                let want = core::array::from_fn::<u32, 4, _>(|k| {
+                    plane.at((x + k as u32) as f32, y as f32).to_bits()
+                });
+                let bits = |v: glam::Vec4| v.to_array().map(f32::to_bits);
+                assert_eq!(bits(columns.at4(row, x)), want);
+                assert_eq!(bits(plane.at4_with::<Portable>(x, y)), want);
+                assert_eq!(bits(plane.at4_with::<shaders::cpu::FmaSse41>(x, y)), want);
+            }
         }
     }
 }

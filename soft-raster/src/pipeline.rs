@@ -12,16 +12,16 @@ use typed_math::{Affine, ClipPoint, Color, LinearRgba};
 use crate::clip::{ClipVertex, clip_polygon, outcode};
 use crate::error::DrawError;
 use crate::merge::Srgb8Encoder;
-use crate::msaa::rasterize_in_tile_4x;
+use crate::msaa::{SampleBatch, rasterize_in_tile_4x};
 use crate::quad::{BatchShader, DepthPass, NoDiscard, Plain, WithQuads};
-use crate::raster::{DiscardMask, Fragment, TileCounts, finish_tile, rasterize_in_tile};
+use crate::raster::{Batch, DiscardMask, Fragment, TileCounts, finish_tile, rasterize_in_tile};
 use crate::setup::{Projected, Rejected, TriSetup, guard_band, setup, setup_projected};
 use crate::state::{Interpolation, PipelineState};
 use crate::stats::Stats;
 use crate::target::{TILE, Target, TileMut};
 use crate::viewport::Viewport;
 use shaders::cpu as dispatch;
-use shaders::cpu::{Arithmetic, Portable};
+use shaders::cpu::{Arithmetic, Kernel, Portable, run_wide};
 
 /// Triangles per setup task; the number of tasks is independent of the
 /// triangle count only up to [`MAX_CHUNKS`].
@@ -619,26 +619,9 @@ where
     let chunks = &chunks[..n_chunks];
     let enc = Srgb8Encoder::get();
     let counts = if ctx.samples == 1 {
-        raster_tiles(
-            target,
-            chunks,
-            shaded,
-            |t, v, tile, counts, batch| {
-                rasterize_in_tile(t, v, tile, state, fs, enc, counts, batch)
-            },
-            |tile, counts, batch| finish_tile(tile, state, fs, enc, counts, batch),
-        )
+        raster_tiles(target, chunks, shaded, &OneSample { state, fs, enc })
     } else {
-        // The four-sample path flushes every triangle's batch itself.
-        raster_tiles(
-            target,
-            chunks,
-            shaded,
-            |t, v, tile, counts, batch| {
-                rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
-            },
-            |_, _, _| {},
-        )
+        raster_tiles(target, chunks, shaded, &FourSamples { state, fs, enc })
     };
 
     let mut stats = Stats {
@@ -654,48 +637,157 @@ where
     stats
 }
 
-/// Runs `raster` over every tile in parallel, for each tile on its
-/// binned triangles in submission order with one batch (`B`) per tile,
-/// then `finish` on what the batch still holds, and sums the tiles'
-/// counters.
-fn raster_tiles<V, B, R, F>(
+/// The work of one draw in one tile, generic over the exact arithmetic so
+/// that a whole tile runs inside code compiled for the CPU's features
+/// ([`shaders::cpu::run_wide`]): the depth planes' FMAs are then single
+/// instructions, and the fragment batches' loops may use AVX2.
+pub(crate) trait TilePass<V>: Sync {
+    /// The fragments waiting to be shaded in one tile.
+    type Batch: Send;
+    /// Rasterizes triangle `t` (vertex varyings `v`) into `tile`.
+    fn raster<A: Arithmetic>(
+        &self,
+        t: &TriSetup,
+        v: [&V; 3],
+        tile: &mut TileMut<'_>,
+        counts: &mut TileCounts,
+        batch: &mut Option<Self::Batch>,
+    );
+    /// Shades and merges what `batch` still holds after the tile's last
+    /// triangle.
+    fn finish(
+        &self,
+        tile: &mut TileMut<'_>,
+        counts: &mut TileCounts,
+        batch: &mut Option<Self::Batch>,
+    );
+}
+
+/// The one-sample tile pass ([`rasterize_in_tile`], [`finish_tile`]).
+struct OneSample<'a, FS> {
+    state: &'a PipelineState,
+    fs: &'a FS,
+    enc: Srgb8Encoder,
+}
+
+impl<V, FS> TilePass<V> for OneSample<'_, FS>
+where
+    V: Affine + Send,
+    FS: BatchShader<V> + Sync,
+{
+    type Batch = Batch<V>;
+    #[inline(always)]
+    fn raster<A: Arithmetic>(
+        &self,
+        t: &TriSetup,
+        v: [&V; 3],
+        tile: &mut TileMut<'_>,
+        counts: &mut TileCounts,
+        batch: &mut Option<Batch<V>>,
+    ) {
+        rasterize_in_tile::<A, V, FS>(t, v, tile, self.state, self.fs, self.enc, counts, batch)
+    }
+    #[inline(always)]
+    fn finish(
+        &self,
+        tile: &mut TileMut<'_>,
+        counts: &mut TileCounts,
+        batch: &mut Option<Batch<V>>,
+    ) {
+        finish_tile(tile, self.state, self.fs, self.enc, counts, batch)
+    }
+}
+
+/// The four-sample tile pass ([`rasterize_in_tile_4x`]), which flushes
+/// every triangle's batch itself.
+struct FourSamples<'a, FS> {
+    state: &'a PipelineState,
+    fs: &'a FS,
+    enc: Srgb8Encoder,
+}
+
+impl<V, FS> TilePass<V> for FourSamples<'_, FS>
+where
+    V: Affine + Send,
+    FS: BatchShader<V> + Sync,
+{
+    type Batch = SampleBatch<V>;
+    #[inline(always)]
+    fn raster<A: Arithmetic>(
+        &self,
+        t: &TriSetup,
+        v: [&V; 3],
+        tile: &mut TileMut<'_>,
+        counts: &mut TileCounts,
+        batch: &mut Option<SampleBatch<V>>,
+    ) {
+        rasterize_in_tile_4x(t, v, tile, self.state, self.fs, self.enc, counts, batch)
+    }
+    #[inline(always)]
+    fn finish(&self, _: &mut TileMut<'_>, _: &mut TileCounts, _: &mut Option<SampleBatch<V>>) {}
+}
+
+/// One tile's share of a draw: its binned triangles in submission order,
+/// through `pass`, with one batch, then [`TilePass::finish`].
+struct TileWork<'a, 't, V, P> {
+    pass: &'a P,
+    chunks: &'a [Chunk<V>],
+    shaded: &'a [ClipVertex<V>],
+    tile: TileMut<'t>,
+    index: usize,
+}
+
+impl<V: Affine, P: TilePass<V>> Kernel for TileWork<'_, '_, V, P> {
+    type Output = TileCounts;
+    #[inline(always)]
+    fn run<A: Arithmetic>(mut self) -> TileCounts {
+        // The frame's clear, on the thread that draws the tile.
+        self.tile.settle();
+        let mut counts = TileCounts::default();
+        let mut batch = None;
+        for chunk in self.chunks {
+            for &tri in &chunk.bins[self.index] {
+                let setup = &chunk.tris[tri as usize];
+                let v = setup.verts.map(|r| {
+                    let r = r as usize;
+                    if r < self.shaded.len() {
+                        &self.shaded[r].1
+                    } else {
+                        &chunk.extra[r - self.shaded.len()].1
+                    }
+                });
+                self.pass
+                    .raster::<A>(setup, v, &mut self.tile, &mut counts, &mut batch);
+            }
+        }
+        self.pass.finish(&mut self.tile, &mut counts, &mut batch);
+        counts
+    }
+}
+
+/// Runs `pass` over every tile in parallel and sums the tiles' counters.
+fn raster_tiles<V, P>(
     target: &mut Target,
     chunks: &[Chunk<V>],
     shaded: &[ClipVertex<V>],
-    raster: R,
-    finish: F,
+    pass: &P,
 ) -> TileCounts
 where
     V: Affine + Send + Sync,
-    B: Send,
-    R: Fn(&TriSetup, [&V; 3], &mut TileMut<'_>, &mut TileCounts, &mut Option<B>) + Sync,
-    F: Fn(&mut TileMut<'_>, &mut TileCounts, &mut Option<B>) + Sync,
+    P: TilePass<V>,
 {
     target
         .tiles_mut()
         .into_par_iter()
         .enumerate()
-        .map(|(t, mut tile)| {
-            // The frame's clear, on the thread that draws the tile.
-            tile.settle();
-            let mut counts = TileCounts::default();
-            let mut batch = None;
-            for chunk in chunks {
-                for &tri in &chunk.bins[t] {
-                    let setup = &chunk.tris[tri as usize];
-                    let v = setup.verts.map(|r| {
-                        let r = r as usize;
-                        if r < shaded.len() {
-                            &shaded[r].1
-                        } else {
-                            &chunk.extra[r - shaded.len()].1
-                        }
-                    });
-                    raster(setup, v, &mut tile, &mut counts, &mut batch);
-                }
-            }
-            finish(&mut tile, &mut counts, &mut batch);
-            counts
+        .map(|(index, tile)| {
+            run_wide(TileWork {
+                pass,
+                chunks,
+                shaded,
+                tile,
+                index,
+            })
         })
         .reduce(TileCounts::default, |a, b| TileCounts {
             shaded: a.shaded + b.shaded,

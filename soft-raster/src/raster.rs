@@ -14,6 +14,7 @@
 //! fragment, row or (small) triangle. A depth pass (`draw_depth`) has no
 //! fragment stage and no batches.
 
+use shaders::cpu::Arithmetic;
 use shaders::{FragmentInput, QuadNeighbours};
 use typed_math::{Affine, Color, Linear, LinearRgba, Point2, Screen};
 
@@ -104,8 +105,8 @@ pub(crate) struct TileCounts {
 /// merge in submission order, so the image is the same, while tiny
 /// triangles no longer cost a shader call each.
 #[allow(clippy::too_many_arguments)]
-#[inline]
-pub(crate) fn rasterize_in_tile<V, FS>(
+#[inline(always)]
+pub(crate) fn rasterize_in_tile<A, V, FS>(
     t: &TriSetup,
     v: [&V; 3],
     tile: &mut TileMut<'_>,
@@ -115,6 +116,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     counts: &mut TileCounts,
     batch: &mut Option<Batch<V>>,
 ) where
+    A: Arithmetic,
     V: Affine,
     FS: BatchShader<V>,
 {
@@ -132,7 +134,8 @@ pub(crate) fn rasterize_in_tile<V, FS>(
     // Per-triangle constants of the interpolation, computed at the first
     // covered pixel (many small triangles cover none).
     let mut interp: Option<Interp<V>> = None;
-    // Wide spans only (see `DepthColumns`).
+    // Wide spans only, and only where an FMA is not one instruction (see
+    // `DepthColumns`).
     let mut columns: Option<DepthColumns> = None;
     let ed = t.edges();
     let step = [ed.a[0] * ONE, ed.a[1] * ONE, ed.a[2] * ONE];
@@ -157,8 +160,18 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 if (e[0] + ed.bias[0]) | (e[1] + ed.bias[1]) | (e[2] + ed.bias[2]) >= 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
                     let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
-                    if test_pixel(t, interp, tile, state, batch, x, y, e, early_depth, shade)
-                        && !shade
+                    if test_pixel::<A, V>(
+                        t,
+                        interp,
+                        tile,
+                        state,
+                        batch,
+                        x,
+                        y,
+                        e,
+                        early_depth,
+                        shade,
+                    ) && !shade
                     {
                         counts.written += 1;
                     }
@@ -200,7 +213,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
         ];
         let interp = interp.get_or_insert_with(|| Interp::new(v));
         let batch = batch.get_or_insert_with(|| Batch::new(*v[0]));
-        let columns = columns.get_or_insert_with(|| t.depth.columns(x0, x1));
+        if !A::FUSED && columns.is_none() {
+            columns = Some(t.depth.columns(x0, x1));
+        }
         let row = t.depth.row(y);
         let (mut x, last) = (x0 + k0 as u32, x0 + k1 as u32);
         // Four pixels at a time: barycentrics, depth and the depth test in
@@ -218,7 +233,11 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 ) * t.inv_area
             };
             let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
-            let depth = columns.at4(row, x).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+            let depth = match &columns {
+                Some(columns) if !A::FUSED => columns.at4(row, x),
+                _ => t.depth.at4_with::<A>(x, y),
+            }
+            .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
             let mut pass = depth_test4(state, depth, stored);
@@ -235,6 +254,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
                 // The interpolation weights of the four lanes at once (one
                 // `divps` for the perspective divide of four pixels).
                 let (u, w) = weights4(t, state, [l0, l1, l2]);
+                // Lanes read from arrays: glam's `Vec4` index is a jump
+                // table.
+                let (u, w, depth) = (u.to_array(), w.to_array(), depth.to_array());
                 while pass != 0 {
                     let k = pass.trailing_zeros() as usize;
                     pass &= pass - 1;
@@ -248,7 +270,9 @@ pub(crate) fn rasterize_in_tile<V, FS>(
             x += 4;
         }
         while x <= last {
-            if test_pixel(t, interp, tile, state, batch, x, y, e, early_depth, shade) && !shade {
+            if test_pixel::<A, V>(t, interp, tile, state, batch, x, y, e, early_depth, shade)
+                && !shade
+            {
                 counts.written += 1;
             }
             e[0] += step[0];
@@ -265,7 +289,7 @@ pub(crate) fn rasterize_in_tile<V, FS>(
 /// Shades and merges what the tile's batch still holds once its last
 /// triangle is rasterized (fragments of a shader that never discards wait
 /// there for the next triangles).
-#[inline]
+#[inline(always)]
 pub(crate) fn finish_tile<V, FS>(
     tile: &mut TileMut<'_>,
     state: &PipelineState,
@@ -337,7 +361,7 @@ impl<V: Affine> Interp<V> {
 /// fragment joins the batch (when it is to be shaded). Whether it passed.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn test_pixel<V: Affine>(
+fn test_pixel<A: Arithmetic, V: Affine>(
     t: &TriSetup,
     interp: &Interp<V>,
     tile: &mut TileMut<'_>,
@@ -356,7 +380,7 @@ fn test_pixel<V: Affine>(
         e[1] as f32 * t.inv_area,
         e[2] as f32 * t.inv_area,
     ];
-    let depth = t.depth.at(x as f32, y as f32).clamp(0.0, 1.0);
+    let depth = t.depth.at_with::<A>(x as f32, y as f32).clamp(0.0, 1.0);
     let stored = &mut tile.depth[in_tile(x, y)];
     if !state.depth_compare.passes(depth, *stored) {
         return false;
