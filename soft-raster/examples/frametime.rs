@@ -25,6 +25,8 @@ fn main() {
     let d = scenes::distance_for(0.87);
     let scenes: Vec<(&str, SceneFn)> = vec![
         ("classic/4", Box::new(|| sphere(4, 4, 3.0, 640, 480))),
+        // Almost nothing covered: the per-frame fixed cost.
+        ("far/4", Box::new(|| sphere(4, 4, 300.0, 640, 480))),
         ("classic/64", Box::new(|| sphere(64, 64, 3.0, 640, 480))),
         (
             "classic/1024",

@@ -240,7 +240,7 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
             .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
-            let mut pass = depth_test4(state, depth, stored);
+            let pass = depth_test4(state, depth, stored);
             if early_depth && state.depth_write {
                 for (k, d) in tile.depth[i..i + 4].iter_mut().enumerate() {
                     if pass >> k & 1 != 0 {
@@ -257,11 +257,15 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
                 // Lanes read from arrays: glam's `Vec4` index is a jump
                 // table.
                 let (u, w, depth) = (u.to_array(), w.to_array(), depth.to_array());
-                while pass != 0 {
-                    let k = pass.trailing_zeros() as usize;
-                    pass &= pass - 1;
+                // Branch-free: every lane is written at the batch's end,
+                // which moves on past the lanes that passed only (most
+                // groups pass whole; a branch per lane mispredicts at the
+                // edges of what passes). The slot written is never past
+                // the row's pixels, for which the batch has room.
+                for k in 0..4 {
                     let varyings = weighted(interp, state, u[k], w[k]);
                     push_interpolated(t, batch, x + k as u32, y, varyings, depth[k]);
+                    batch.len -= (pass >> k & 1 ^ 1) as usize;
                 }
             }
             for (ei, si) in e.iter_mut().zip(step) {
