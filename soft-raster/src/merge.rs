@@ -18,6 +18,10 @@ static THRESHOLDS: LazyLock<[f32; 255]> =
 const START_SHIFT: u32 = 16;
 /// One bucket past that of 1.0: every value ≥ 1 encodes to 255.
 const START_LEN: usize = (1.0f32.to_bits() >> START_SHIFT) as usize + 1;
+/// [`START`]'s length, padded with code 255 to a power of two: the bucket
+/// of a value in `[0, 1]` then indexes it through a mask, with no bounds
+/// test.
+const START_PADDED: usize = START_LEN.next_power_of_two();
 
 /// `START[b]` is the code of the smallest non-negative f32 whose bits
 /// shifted right by [`START_SHIFT`] are `b` (the number of thresholds at or
@@ -25,10 +29,10 @@ const START_LEN: usize = (1.0f32.to_bits() >> START_SHIFT) as usize + 1;
 /// the code of any value in bucket `b` is `START[b]` or `START[b] + 1`:
 /// buckets are narrower than the spacing of the thresholds (checked when
 /// the table is built).
-static START: LazyLock<Box<[u8; START_LEN]>> = LazyLock::new(|| {
+static START: LazyLock<Box<[u8; START_PADDED]>> = LazyLock::new(|| {
     let count = |v: f32| THRESHOLDS.partition_point(|&t| t <= v);
-    let mut start = Box::new([0u8; START_LEN]);
-    for (b, s) in start.iter_mut().enumerate() {
+    let mut start = Box::new([255u8; START_PADDED]);
+    for (b, s) in start.iter_mut().enumerate().take(START_LEN) {
         let lowest = f32::from_bits((b as u32) << START_SHIFT);
         let highest = f32::from_bits((((b as u32) + 1) << START_SHIFT) - 1);
         assert!(count(highest) <= count(lowest) + 1, "bucket {b}");
@@ -46,7 +50,7 @@ static PADDED: LazyLock<[f32; 256]> =
 #[derive(Clone, Copy)]
 pub(crate) struct Srgb8Encoder {
     thresholds: &'static [f32; 256],
-    start: &'static [u8; START_LEN],
+    start: &'static [u8; START_PADDED],
 }
 
 impl Srgb8Encoder {
@@ -79,6 +83,16 @@ impl Srgb8Encoder {
         let bucket = ((linear.to_bits() >> START_SHIFT) as usize).min(START_LEN - 1);
         let code = self.start[bucket];
         code.saturating_add(u8::from(self.thresholds[code as usize] <= linear))
+    }
+
+    /// [`encode`](Self::encode) of a value in `[+0, 1]`: the same code,
+    /// with neither a clamp of the bucket (it is at most that of 1.0) nor
+    /// a saturating step (code 255's threshold is +∞, never reached).
+    #[inline(always)]
+    fn encode_unit(self, linear: f32) -> u8 {
+        let bucket = (linear.to_bits() >> START_SHIFT) as usize & (START_PADDED - 1);
+        let code = self.start[bucket];
+        code.wrapping_add(u8::from(self.thresholds[code as usize] <= linear))
     }
 }
 
@@ -147,9 +161,9 @@ pub(crate) fn merge_srgb8(
             .max(glam::Vec4::ZERO)
             .min(glam::Vec4::ONE);
         *dst = [
-            enc.encode_non_negative(c.x),
-            enc.encode_non_negative(c.y),
-            enc.encode_non_negative(c.z),
+            enc.encode_unit(c.x),
+            enc.encode_unit(c.y),
+            enc.encode_unit(c.z),
             unorm8_of_unit(c.w),
         ];
         return;
@@ -218,7 +232,14 @@ mod tests {
     fn table_encoding_matches_the_binary_search_exactly() {
         // Every float in [0, 1] with its low 8 bits at a few values, every
         // threshold and its neighbours, and values above 1.
-        let check = |v: f32| assert_eq!(encode_srgb8(v), encode_srgb8_search(v), "at {v:e}");
+        let enc = Srgb8Encoder::get();
+        let check = |v: f32| {
+            let want = encode_srgb8_search(v);
+            assert_eq!(encode_srgb8(v), want, "at {v:e}");
+            if (0.0..=1.0).contains(&v) && v.is_sign_positive() {
+                assert_eq!(enc.encode_unit(v), want, "unit at {v:e}");
+            }
+        };
         for hi in 0..=(1.0f32.to_bits() >> 8) {
             for lo in [0, 1, 0x7f, 0x80, 0xfe, 0xff] {
                 check(f32::from_bits(hi << 8 | lo));
