@@ -138,7 +138,7 @@ pub(crate) fn rasterize_in_tile_4x<V, FS>(
                     .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
                 let i = in_tile(x, y) * 4;
                 let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
-                let pass = depth_test4(state, depth, stored) & cover;
+                let pass = depth_test4(state, depth, stored).bitmask() & cover;
                 if pass != 0 {
                     let interp = interp.get_or_insert_with(|| Interp::new(v));
                     let b = batch.get_or_insert_with(|| SampleBatch::new(*v[0]));

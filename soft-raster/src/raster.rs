@@ -139,6 +139,13 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
     let mut columns: Option<DepthColumns> = None;
     let ed = t.edges();
     let step = [ed.a[0] * ONE, ed.a[1] * ONE, ed.a[2] * ONE];
+    // Inside the triangle each edge value lies between about zero and
+    // their sum, twice the fixed-point area (the same at every point, `c`'s
+    // sum). Below 2^52 the covered pixels' edge values and their sums in
+    // f64 are exact, and f64 → f32 rounds them as i64 → f32 does: the four
+    // lanes' values then cost one f64 addition and one conversion per edge,
+    // not four scalar conversions.
+    let exact_f64 = (ed.c[0] + ed.c[1] + ed.c[2]).unsigned_abs() < EdgeLanes::EXACT;
     let sx = x0 as i64 * ONE + HALF;
     let width = (x1 - x0 + 1) as i64;
     for y in y0..=y1 {
@@ -222,15 +229,24 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
         // glam's SIMD `Vec4` lanes (the same f32 operations as the scalar
         // path, so the same bits), then interpolation for the lanes that
         // passed. The four pixels are adjacent in the tile's row-major
-        // storage.
+        // storage. The batch's length is kept in a register meanwhile: in
+        // memory, each lane's write of it and the next lane's read made a
+        // chain of store-to-load forwards.
+        let mut n = batch.len;
+        let mut lanes_f64 = EdgeLanes::new(e, step);
         while x + 3 <= last {
             let lanes = |i: usize| {
-                glam::Vec4::new(
-                    e[i] as f32,
-                    (e[i] + step[i]) as f32,
-                    (e[i] + 2 * step[i]) as f32,
-                    (e[i] + 3 * step[i]) as f32,
-                ) * t.inv_area
+                let exact = if exact_f64 {
+                    lanes_f64.at(i)
+                } else {
+                    glam::Vec4::new(
+                        e[i] as f32,
+                        (e[i] + step[i]) as f32,
+                        (e[i] + 2 * step[i]) as f32,
+                        (e[i] + 3 * step[i]) as f32,
+                    )
+                };
+                exact * t.inv_area
             };
             let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
             let depth = match &columns {
@@ -240,13 +256,11 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
             .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
             let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
-            let pass = depth_test4(state, depth, stored);
+            let passed = depth_test4(state, depth, stored);
+            let pass = passed.bitmask();
             if early_depth && state.depth_write {
-                for (k, d) in tile.depth[i..i + 4].iter_mut().enumerate() {
-                    if pass >> k & 1 != 0 {
-                        *d = depth[k];
-                    }
-                }
+                // Branch-free: the pixels that failed keep their depth.
+                glam::Vec4::select(passed, depth, stored).write_to_slice(&mut tile.depth[i..i + 4]);
             }
             if !shade {
                 counts.written += u64::from(pass.count_ones());
@@ -264,15 +278,17 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
                 // the row's pixels, for which the batch has room.
                 for k in 0..4 {
                     let varyings = weighted(interp, state, u[k], w[k]);
-                    push_interpolated(t, batch, x + k as u32, y, varyings, depth[k]);
-                    batch.len -= (pass >> k & 1 ^ 1) as usize;
+                    write_slot(t, batch, n, x + k as u32, y, varyings, depth[k]);
+                    n += (pass >> k & 1) as usize;
                 }
             }
             for (ei, si) in e.iter_mut().zip(step) {
                 *ei += 4 * si;
             }
+            lanes_f64.advance();
             x += 4;
         }
+        batch.len = n;
         while x <= last {
             if test_pixel::<A, V>(t, interp, tile, state, batch, x, y, e, early_depth, shade)
                 && !shade
@@ -314,19 +330,64 @@ pub(crate) fn finish_tile<V, FS>(
     }
 }
 
-/// The depth test of four adjacent pixels, as a bit mask (bit k: pixel k
-/// passes), with exactly the comparisons of [`DepthCompare::passes`].
+/// The depth test of four adjacent pixels, as a lane mask (lane k: pixel
+/// k passes), with exactly the comparisons of [`DepthCompare::passes`].
 #[inline(always)]
-pub(crate) fn depth_test4(state: &PipelineState, depth: glam::Vec4, stored: glam::Vec4) -> u32 {
+pub(crate) fn depth_test4(
+    state: &PipelineState,
+    depth: glam::Vec4,
+    stored: glam::Vec4,
+) -> glam::BVec4A {
     use shaders::DepthCompare as C;
     match state.depth_compare {
-        C::Never => 0,
-        C::Less => depth.cmplt(stored).bitmask(),
-        C::LessEqual => depth.cmple(stored).bitmask(),
-        C::Equal => depth.cmpeq(stored).bitmask(),
-        C::GreaterEqual => depth.cmpge(stored).bitmask(),
-        C::Greater => depth.cmpgt(stored).bitmask(),
-        C::Always => 0b1111,
+        C::Never => glam::BVec4A::FALSE,
+        C::Less => depth.cmplt(stored),
+        C::LessEqual => depth.cmple(stored),
+        C::Equal => depth.cmpeq(stored),
+        C::GreaterEqual => depth.cmpge(stored),
+        C::Greater => depth.cmpgt(stored),
+        C::Always => glam::BVec4A::TRUE,
+    }
+}
+
+/// The edge values of four adjacent pixels in f64, stepped four pixels at
+/// a time: exact while every value stays below [`EdgeLanes::EXACT`] in
+/// magnitude, as the covered pixels' do for a triangle of smaller area.
+struct EdgeLanes {
+    lanes: [[f64; 4]; 3],
+    step4: [f64; 3],
+}
+
+impl EdgeLanes {
+    /// A bound below f64's 2^53 integers, with room for the steps.
+    const EXACT: u64 = 1 << 52;
+
+    /// The lanes at edge values `e` of the first pixel, `step` per pixel.
+    #[inline(always)]
+    fn new(e: [i64; 3], step: [i64; 3]) -> Self {
+        Self {
+            lanes: core::array::from_fn(|i| {
+                core::array::from_fn(|k| (e[i] + k as i64 * step[i]) as f64)
+            }),
+            step4: step.map(|s| (4 * s) as f64),
+        }
+    }
+
+    /// Edge `i`'s values as f32: the rounding of the exact integers, as
+    /// `i64 as f32` gives.
+    #[inline(always)]
+    fn at(&self, i: usize) -> glam::Vec4 {
+        glam::Vec4::from_array(self.lanes[i].map(|v| v as f32))
+    }
+
+    /// Four pixels on.
+    #[inline(always)]
+    fn advance(&mut self) {
+        for (lanes, s) in self.lanes.iter_mut().zip(self.step4) {
+            for v in lanes {
+                *v += s;
+            }
+        }
     }
 }
 
@@ -430,6 +491,21 @@ fn push_interpolated<V>(
     // The batch is flushed before a row that might not fit: never more
     // than MAX_BATCH.
     let n = batch.len;
+    write_slot(t, batch, n, x, y, varyings, depth);
+    batch.len = n + 1;
+}
+
+/// Writes the fragment at pixel `(x, y)` into slot `n` of the batch.
+#[inline(always)]
+fn write_slot<V>(
+    t: &TriSetup,
+    batch: &mut Batch<V>,
+    n: usize,
+    x: u32,
+    y: u32,
+    varyings: V,
+    depth: f32,
+) {
     batch.index[n] = in_tile(x, y) as u16;
     batch.inputs[n] = FragmentInput {
         position: Point2::new(x as f32 + 0.5, y as f32 + 0.5),
@@ -437,7 +513,6 @@ fn push_interpolated<V>(
         front_facing: t.front_facing,
     };
     batch.varyings[n] = varyings;
-    batch.len = n + 1;
 }
 
 /// [`interpolate`]'s weights of vertices 1 and 2 for four pixels'
@@ -583,6 +658,46 @@ fn merge_batch<V, FS: BatchShader<V>>(
             ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
             ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
             ColorTileMut::None => {}
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::EdgeLanes;
+
+    #[test]
+    fn f64_edge_lanes_round_as_the_integers_do() {
+        let mut v = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            v ^= v << 13;
+            v ^= v >> 7;
+            v ^= v << 17;
+            v
+        };
+        let bound = EdgeLanes::EXACT as i64;
+        for round in 0..20_000 {
+            // Magnitudes up to the bound, and odd values near it, where
+            // f32 rounds (ties included: low bits of 0x..8000_0000 shape).
+            let scale = 1i64 << (round % 52);
+            let e: [i64; 3] = core::array::from_fn(|_| (next() as i64).rem_euclid(scale));
+            let step: [i64; 3] = core::array::from_fn(|_| {
+                let s = (next() as i64).rem_euclid(1 << 30) - (1 << 29);
+                s * 256
+            });
+            let mut lanes = EdgeLanes::new(e, step);
+            for group in 0..16i64 {
+                for i in 0..3 {
+                    let got = lanes.at(i).to_array();
+                    for (k, got) in got.into_iter().enumerate() {
+                        let exact = e[i] + (4 * group + k as i64) * step[i];
+                        if exact.abs() < bound {
+                            assert_eq!(got.to_bits(), (exact as f32).to_bits(), "{exact}");
+                        }
+                    }
+                }
+                lanes.advance();
+            }
         }
     }
 }
