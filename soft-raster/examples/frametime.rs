@@ -5,6 +5,16 @@
 //! `cargo run --release -p soft-raster --example frametime [frames] [filter…]`
 //!
 //! Prints `name median_ms min_ms` per scene.
+//!
+//! `FRAMETIME_THREADS=2` renders on a pool of its own with that many
+//! pinned workers (`SoftBackend::with_threads`), and with
+//! `FRAMETIME_UNPINNED=1` unpinned (a plain rayon pool); by default on
+//! rayon's global pool.
+//!
+//! `FRAMETIME_GAP_MS=30` keeps the calling thread busy that long before
+//! every sixth frame, as other work between frames would (the workers
+//! fall asleep meanwhile): the frames after a gap are what an application
+//! calling the renderer once per frame sees.
 
 use std::time::Instant;
 
@@ -61,11 +71,21 @@ fn main() {
             continue;
         }
         let scene = build();
-        let mut backend = SoftBackend::new();
+        let mut backend = backend();
         backend.render_to_target(&scene).expect("render");
         backend.render_to_target(&scene).expect("render");
+        let gap = std::env::var("FRAMETIME_GAP_MS")
+            .ok()
+            .and_then(|v| v.parse::<f64>().ok())
+            .map(|ms| std::time::Duration::from_secs_f64(ms / 1e3));
         let mut times: Vec<f64> = (0..frames)
-            .map(|_| {
+            .map(|frame| {
+                if let Some(gap) = gap.filter(|_| frame % 6 == 0) {
+                    let busy = Instant::now();
+                    while busy.elapsed() < gap {
+                        std::hint::spin_loop();
+                    }
+                }
                 let start = Instant::now();
                 std::hint::black_box(backend.render_to_target(&scene).expect("render"));
                 start.elapsed().as_secs_f64() * 1e3
@@ -73,5 +93,24 @@ fn main() {
             .collect();
         times.sort_by(f64::total_cmp);
         println!("{name:14} {:8.3} {:8.3}", times[times.len() / 2], times[0]);
+    }
+}
+
+/// The backend the environment asks for (see the module).
+fn backend() -> SoftBackend {
+    let Some(threads) = std::env::var("FRAMETIME_THREADS")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    else {
+        return SoftBackend::new();
+    };
+    if std::env::var_os("FRAMETIME_UNPINNED").is_some() {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool");
+        SoftBackend::with_pool(std::sync::Arc::new(pool))
+    } else {
+        SoftBackend::with_threads(threads).expect("a thread pool")
     }
 }

@@ -101,13 +101,18 @@ impl Default for SoftBackend {
 }
 
 impl SoftBackend {
-    /// A backend on all cores.
+    /// A backend on all cores (rayon's global pool).
     pub fn new() -> Self {
         Self::with_rasterizer(Rasterizer::new())
     }
-    /// A backend with its own pool of `threads` threads.
+    /// A backend with its own pool of `threads` threads, pinned to CPUs
+    /// (see [`Rasterizer::with_threads`]).
     pub fn with_threads(threads: usize) -> Result<Self, DrawError> {
         Ok(Self::with_rasterizer(Rasterizer::with_threads(threads)?))
+    }
+    /// A backend drawing on `pool` (see [`Rasterizer::with_pool`]).
+    pub fn with_pool(pool: std::sync::Arc<rayon::ThreadPool>) -> Self {
+        Self::with_rasterizer(Rasterizer::with_pool(pool))
     }
     fn with_rasterizer(raster: Rasterizer<VaryingBlock>) -> Self {
         Self {

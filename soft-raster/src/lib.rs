@@ -24,6 +24,7 @@ mod line;
 mod merge;
 pub mod msaa;
 pub mod pipeline;
+mod pool;
 mod quad;
 mod raster;
 mod setup;

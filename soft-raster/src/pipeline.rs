@@ -111,20 +111,29 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         }
     }
 
-    /// A rasterizer with its own pool of `threads` threads. The output is
-    /// bit-identical whatever the thread count.
+    /// A rasterizer with its own pool of `threads` threads, each pinned to
+    /// a CPU (on Linux; see [`with_pool`](Self::with_pool) for a pool of
+    /// your own). The output is bit-identical whatever the thread count.
+    ///
+    /// Pinned, the workers start each frame on distinct CPUs: unpinned,
+    /// Linux often wakes both of a two-thread pool on one CPU, and frames
+    /// that follow other work took up to twice as long.
     pub fn with_threads(threads: usize) -> Result<Self, DrawError> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.max(1))
-            .build()
-            .map_err(|e| DrawError::ThreadPool(e.to_string()))?;
-        Ok(Self {
-            pool: Some(std::sync::Arc::new(pool)),
+        Ok(Self::with_pool(std::sync::Arc::new(
+            crate::pool::pinned_pool(threads)?,
+        )))
+    }
+
+    /// A rasterizer drawing on `pool` (built as you like: thread count,
+    /// names, no pinning), which it may share with other work.
+    pub fn with_pool(pool: std::sync::Arc<rayon::ThreadPool>) -> Self {
+        Self {
+            pool: Some(pool),
             shaded: Vec::new(),
             projected: Vec::new(),
             chunks: Vec::new(),
             vertex_scratch: Vec::new(),
-        })
+        }
     }
 
     fn threads(&self) -> usize {
