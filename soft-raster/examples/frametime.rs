@@ -11,6 +11,9 @@
 //! `FRAMETIME_UNPINNED=1` unpinned (a plain rayon pool); by default on
 //! rayon's global pool.
 //!
+//! `FRAMETIME_IMAGE=1` renders into a kept image (`render_into`: the
+//! resolve included), not only into the target.
+//!
 //! `FRAMETIME_GAP_MS=30` keeps the calling thread busy that long before
 //! every sixth frame, as other work between frames would (the workers
 //! fall asleep meanwhile): the frames after a gap are what an application
@@ -18,7 +21,7 @@
 
 use std::time::Instant;
 
-use shaders::Scene;
+use shaders::{Backend, Scene};
 use soft_raster::SoftBackend;
 
 #[path = "../benches/common/mod.rs"]
@@ -74,6 +77,10 @@ fn main() {
         let mut backend = backend();
         backend.render_to_target(&scene).expect("render");
         backend.render_to_target(&scene).expect("render");
+        let mut image = std::env::var_os("FRAMETIME_IMAGE").map(|_| {
+            shaders::Image::new(1, 1, typed_math::Color::<typed_math::Srgba8>::TRANSPARENT)
+                .expect("an image")
+        });
         let gap = std::env::var("FRAMETIME_GAP_MS")
             .ok()
             .and_then(|v| v.parse::<f64>().ok())
@@ -87,7 +94,11 @@ fn main() {
                     }
                 }
                 let start = Instant::now();
-                std::hint::black_box(backend.render_to_target(&scene).expect("render"));
+                if let Some(image) = image.as_mut() {
+                    backend.render_into(&scene, image).expect("render");
+                } else {
+                    std::hint::black_box(backend.render_to_target(&scene).expect("render"));
+                }
                 start.elapsed().as_secs_f64() * 1e3
             })
             .collect();

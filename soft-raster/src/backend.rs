@@ -227,6 +227,9 @@ impl Backend for SoftBackend {
     }
 
     fn render_into(&mut self, scene: &Scene, image: &mut Image) -> Result<(), SoftError> {
-        Ok(self.render_to_target(scene)?.write_image(image)?)
+        self.render_to_target(scene)?;
+        let target = self.target.as_ref().expect("rendered above");
+        // The copy's rows on the rasterizer's threads.
+        Ok(self.raster.install(|| target.write_image(image))?)
     }
 }

@@ -136,6 +136,16 @@ impl<V: Affine + Send + Sync> Rasterizer<V> {
         }
     }
 
+    /// Runs `f` on this rasterizer's pool (rayon's global pool for
+    /// [`new`](Self::new)), so that its parallel iterators use those
+    /// threads.
+    pub fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match &self.pool {
+            Some(pool) => pool.install(f),
+            None => f(),
+        }
+    }
+
     fn threads(&self) -> usize {
         self.pool
             .as_ref()

@@ -4,6 +4,7 @@
 //! colour and depth (sample `s` of a pixel right after sample `s − 1`) and
 //! is resolved when read (see [`crate::msaa`]).
 
+use rayon::prelude::*;
 use shaders::{Image, ImageError};
 use typed_math::{Color, LinearRgba, Srgba8};
 
@@ -400,36 +401,57 @@ impl Target {
     /// [`to_image`](Target::to_image) into `image`, resized to the target
     /// and keeping its memory: a renderer drawing frame after frame into
     /// one image pays no allocation and no fresh pages per frame.
+    ///
+    /// Rows are written in parallel, on the current rayon pool (the
+    /// rasterizer's, from [`SoftBackend`](crate::SoftBackend)): a frame's
+    /// copy is memory-bound, and one core's bandwidth made it about a tenth
+    /// of a 1080p frame.
     pub fn write_image(&self, image: &mut Image) -> Result<(), ImageError> {
         image.resize(self.width, self.height)?;
-        let out = image.pixels_mut();
-        let mut at = 0;
-        self.pixel_runs(|run| {
-            let count = match run {
-                PixelRun::Copy(p) => p.len(),
-                PixelRun::Repeat(_, count) => count,
-            };
-            // The runs cover the image exactly; `get_mut` keeps a mistake
-            // from panicking.
-            if let Some(dst) = out.get_mut(at..at + count) {
-                match run {
-                    PixelRun::Copy(p) => dst.copy_from_slice(p),
-                    PixelRun::Repeat(p, _) => dst.fill(p),
-                }
-            }
-            at += count;
-        });
+        let width = self.width as usize;
+        image
+            .pixels_mut()
+            .par_chunks_mut(width)
+            .with_min_len(ROWS_PER_JOB)
+            .enumerate()
+            .for_each(|(y, row)| {
+                let mut at = 0;
+                self.row_runs(y as u32, |run| {
+                    let count = match run {
+                        PixelRun::Copy(p) => p.len(),
+                        PixelRun::Repeat(_, count) => count,
+                    };
+                    // The runs cover the row exactly; `get_mut` keeps a
+                    // mistake from panicking.
+                    if let Some(dst) = row.get_mut(at..at + count) {
+                        match run {
+                            PixelRun::Copy(p) => dst.copy_from_slice(p),
+                            PixelRun::Repeat(p, _) => dst.fill(p),
+                        }
+                    }
+                    at += count;
+                });
+            });
         Ok(())
     }
 
     /// The image's pixels in row-major order, as runs handed to `sink`.
     fn pixel_runs(&self, mut sink: impl FnMut(PixelRun<'_>)) {
-        let (width, height) = (self.width, self.height);
+        for y in 0..self.height {
+            self.row_runs(y, &mut sink);
+        }
+    }
+
+    /// Row `y` of the image, as runs handed to `sink`.
+    fn row_runs(&self, y: u32, mut sink: impl FnMut(PixelRun<'_>)) {
+        let width = self.width;
         let srgba = |[r, g, b, a]: [u8; 4]| Color::<Srgba8>::new(r, g, b, a);
         if let ColorTiles::None = self.color {
             // No colour buffer (see `ColorFormat::DepthOnly`).
-            let n = width as usize * height as usize;
-            sink(PixelRun::Repeat(Color::<Srgba8>::TRANSPARENT, n));
+            sink(PixelRun::Repeat(
+                Color::<Srgba8>::TRANSPARENT,
+                width as usize,
+            ));
             return;
         }
         if let (1, ColorTiles::Srgb8(px)) = (self.samples, &self.color) {
@@ -440,33 +462,29 @@ impl Target {
                 ClearColor::Srgb8(c) => c,
                 ClearColor::Linear(_) | ClearColor::None => [0; 4],
             };
-            for y in 0..height {
-                for x0 in (0..width).step_by(TILE as usize) {
-                    let run = (TILE.min(width - x0)) as usize;
-                    let from = self.offset(x0, y);
-                    if self.is_stale(from) {
-                        sink(PixelRun::Repeat(srgba(clear), run));
-                    } else {
-                        // The stored bytes are the pixels: a memcpy.
-                        sink(PixelRun::Copy(Color::<Srgba8>::slice_from_storage(
-                            &px[from..][..run],
-                        )));
-                    }
+            for x0 in (0..width).step_by(TILE as usize) {
+                let run = (TILE.min(width - x0)) as usize;
+                let from = self.offset(x0, y);
+                if self.is_stale(from) {
+                    sink(PixelRun::Repeat(srgba(clear), run));
+                } else {
+                    // The stored bytes are the pixels: a memcpy.
+                    sink(PixelRun::Copy(Color::<Srgba8>::slice_from_storage(
+                        &px[from..][..run],
+                    )));
                 }
             }
         } else {
-            for y in 0..height {
-                for x in 0..width {
-                    let i = self.offset(x, y);
-                    let p = match &self.color {
-                        ColorTiles::Srgb8(px) if self.samples == 1 && !self.is_stale(i) => px[i],
-                        ColorTiles::Linear(px) if self.samples == 1 && !self.is_stale(i) => {
-                            encode_pixel(Color::<LinearRgba>::from_array(px[i]))
-                        }
-                        _ => encode_pixel(self.color_at(x, y).expect("inside")),
-                    };
-                    sink(PixelRun::Repeat(srgba(p), 1));
-                }
+            for x in 0..width {
+                let i = self.offset(x, y);
+                let p = match &self.color {
+                    ColorTiles::Srgb8(px) if self.samples == 1 && !self.is_stale(i) => px[i],
+                    ColorTiles::Linear(px) if self.samples == 1 && !self.is_stale(i) => {
+                        encode_pixel(Color::<LinearRgba>::from_array(px[i]))
+                    }
+                    _ => encode_pixel(self.color_at(x, y).expect("inside")),
+                };
+                sink(PixelRun::Repeat(srgba(p), 1));
             }
         }
     }
@@ -539,6 +557,10 @@ impl Target {
         }
     }
 }
+
+/// Rows one job of [`Target::write_image`] copies at least: a tile's
+/// height, so that jobs are not smaller than the copy they schedule.
+const ROWS_PER_JOB: usize = TILE as usize;
 
 /// A run of output pixels ([`Target::to_image`], [`Target::write_image`]).
 #[derive(Clone, Copy)]
