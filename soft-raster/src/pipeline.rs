@@ -795,10 +795,12 @@ where
     V: Affine + Send + Sync,
     P: TilePass<V>,
 {
+    let drawn = |t: usize| chunks.iter().any(|chunk| !chunk.bins[t].is_empty());
     target
-        .tiles_mut()
+        .tiles_mut_where(drawn)
         .into_par_iter()
         .enumerate()
+        .filter(|&(index, _)| drawn(index))
         .map(|(index, tile)| {
             run_wide(TileWork {
                 pass,

@@ -494,13 +494,25 @@ impl Target {
     /// A tile that still owes the last clear carries it: the caller must
     /// [`settle`](TileMut::settle) each tile before touching its pixels.
     pub(crate) fn tiles_mut(&mut self) -> Vec<TileMut<'_>> {
+        self.tiles_mut_where(|_| true)
+    }
+
+    /// [`tiles_mut`](Target::tiles_mut) for a pass that writes only the
+    /// tiles `drawn` accepts: the others keep owing their clear (they stay
+    /// stale, and their pixels are read as the clear values) instead of
+    /// having it written. A draw then pays no clear for the tiles it does
+    /// not touch, nor does the resolve read them (most of a 1080p frame
+    /// around a centred object).
+    pub(crate) fn tiles_mut_where(&mut self, drawn: impl Fn(usize) -> bool) -> Vec<TileMut<'_>> {
         let (w, h, tx) = (self.width, self.height, self.tiles_x);
         let clear = self.clear_value;
-        // Every stale tile is handed out with its clear, so none stays stale.
+        // Every stale tile drawn is handed out with its clear, so none of
+        // those stays stale.
         let pending: Vec<Option<TileClear>> = self
             .stale
             .iter_mut()
-            .map(|stale| core::mem::take(stale).then_some(clear))
+            .enumerate()
+            .map(|(t, stale)| (drawn(t) && core::mem::take(stale)).then_some(clear))
             .collect();
         let per_tile = TILE_PIXELS * self.samples as usize;
         let rect = move |t: usize| {
