@@ -55,6 +55,10 @@ fn main() {
             Box::new(move || sphere(708, 354, d, 640, 480)),
         ),
         (
+            "fill1080/2k",
+            Box::new(move || sphere(46, 23, d, 1920, 1080)),
+        ),
+        (
             "fill1080/100k",
             Box::new(move || sphere(316, 158, d, 1920, 1080)),
         ),
