@@ -95,17 +95,33 @@ mod tests {
         let allowed = placement::allowed_cpus();
         assert!(!allowed.is_empty(), "sched_getaffinity failed");
         let threads = allowed.len().min(4);
-        let pool = pinned_pool(threads).expect("pool");
-        let pinned: Vec<Vec<usize>> = pool.broadcast(|_| {
+        let affinity = || {
             let set = rustix::thread::sched_getaffinity(None).expect("affinity");
             (0..rustix::thread::CpuSet::MAX_CPU)
                 .filter(|&c| set.is_set(c))
-                .collect()
-        });
-        assert_eq!(pinned.len(), threads);
-        for cpus in pinned {
-            assert_eq!(cpus.len(), 1, "a worker pinned to one CPU: {cpus:?}");
-            assert!(allowed.contains(&cpus[0]), "{cpus:?} outside {allowed:?}");
+                .collect::<Vec<usize>>()
+        };
+        // Whether this system lets a thread pin itself (a sandbox may not):
+        // if not, the workers must run unpinned, on every allowed CPU.
+        let first = allowed[0];
+        let pinnable = std::thread::spawn(move || {
+            placement::pin_current_thread(first);
+            affinity() == [first]
+        })
+        .join()
+        .expect("probe thread");
+        let pool = pinned_pool(threads).expect("pool");
+        let workers: Vec<Vec<usize>> = pool.broadcast(|_| affinity());
+        assert_eq!(workers.len(), threads);
+        let mut all = allowed.clone();
+        all.sort_unstable();
+        for cpus in workers {
+            if pinnable {
+                assert_eq!(cpus.len(), 1, "a worker pinned to one CPU: {cpus:?}");
+                assert!(allowed.contains(&cpus[0]), "{cpus:?} outside {allowed:?}");
+            } else {
+                assert_eq!(cpus, all, "an unpinnable worker keeps the allowed CPUs");
+            }
         }
     }
 
