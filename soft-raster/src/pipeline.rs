@@ -637,10 +637,11 @@ where
     // the four-sample path (each monomorphized on its own).
     let chunks = &chunks[..n_chunks];
     let enc = Srgb8Encoder::get();
+    let stages = DrawStages { state, fs, enc };
     let counts = if ctx.samples == 1 {
-        raster_tiles(target, chunks, shaded, &OneSample { state, fs, enc })
+        raster_tiles(target, chunks, shaded, &OneSample(stages))
     } else {
-        raster_tiles(target, chunks, shaded, &FourSamples { state, fs, enc })
+        raster_tiles(target, chunks, shaded, &FourSamples(stages))
     };
 
     let mut stats = Stats {
@@ -673,21 +674,30 @@ pub(crate) trait TilePass<V>: Sync {
         batch: &mut Option<Self::Batch>,
     );
     /// Shades and merges what `batch` still holds after the tile's last
-    /// triangle.
+    /// triangle (nothing, for a pass that flushes every triangle's batch).
     fn finish(
         &self,
         tile: &mut TileMut<'_>,
         counts: &mut TileCounts,
         batch: &mut Option<Self::Batch>,
-    );
+    ) {
+        let _ = (tile, counts, batch);
+    }
 }
 
-/// The one-sample tile pass ([`rasterize_in_tile`], [`finish_tile`]).
-struct OneSample<'a, FS> {
+/// What a draw's tile pass needs besides the tile and its triangles.
+struct DrawStages<'a, FS> {
     state: &'a PipelineState,
     fs: &'a FS,
     enc: Srgb8Encoder,
 }
+
+/// The one-sample tile pass ([`rasterize_in_tile`], [`finish_tile`]).
+struct OneSample<'a, FS>(DrawStages<'a, FS>);
+
+/// The four-sample tile pass ([`rasterize_in_tile_4x`]), which flushes
+/// every triangle's batch itself.
+struct FourSamples<'a, FS>(DrawStages<'a, FS>);
 
 impl<V, FS> TilePass<V> for OneSample<'_, FS>
 where
@@ -704,7 +714,8 @@ where
         counts: &mut TileCounts,
         batch: &mut Option<Batch<V>>,
     ) {
-        rasterize_in_tile::<A, V, FS>(t, v, tile, self.state, self.fs, self.enc, counts, batch)
+        let DrawStages { state, fs, enc } = self.0;
+        rasterize_in_tile::<A, V, FS>(t, v, tile, state, fs, enc, counts, batch)
     }
     #[inline(always)]
     fn finish(
@@ -713,16 +724,9 @@ where
         counts: &mut TileCounts,
         batch: &mut Option<Batch<V>>,
     ) {
-        finish_tile(tile, self.state, self.fs, self.enc, counts, batch)
+        let DrawStages { state, fs, enc } = self.0;
+        finish_tile(tile, state, fs, enc, counts, batch)
     }
-}
-
-/// The four-sample tile pass ([`rasterize_in_tile_4x`]), which flushes
-/// every triangle's batch itself.
-struct FourSamples<'a, FS> {
-    state: &'a PipelineState,
-    fs: &'a FS,
-    enc: Srgb8Encoder,
 }
 
 impl<V, FS> TilePass<V> for FourSamples<'_, FS>
@@ -740,10 +744,9 @@ where
         counts: &mut TileCounts,
         batch: &mut Option<SampleBatch<V>>,
     ) {
-        rasterize_in_tile_4x(t, v, tile, self.state, self.fs, self.enc, counts, batch)
+        let DrawStages { state, fs, enc } = self.0;
+        rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
     }
-    #[inline(always)]
-    fn finish(&self, _: &mut TileMut<'_>, _: &mut TileCounts, _: &mut Option<SampleBatch<V>>) {}
 }
 
 /// One tile's share of a draw: its binned triangles in submission order,
