@@ -408,7 +408,9 @@ impl Target {
     /// of a 1080p frame.
     pub fn write_image(&self, image: &mut Image) -> Result<(), ImageError> {
         image.resize(self.width, self.height)?;
-        let width = self.width as usize;
+        // Targets have no zero side (`Target::with_samples`); `max` keeps
+        // the chunk size valid regardless.
+        let width = (self.width as usize).max(1);
         image
             .pixels_mut()
             .par_chunks_mut(width)
