@@ -167,6 +167,26 @@ impl GpuBackend {
         result
     }
 
+    /// Renders `scene` offscreen with its readback copy, then `read`s the
+    /// copy; after an error, forgets the GPU state (see
+    /// [`forget_gpu_state`](Self::forget_gpu_state)).
+    fn render_and_read<T>(
+        &mut self,
+        scene: &Scene,
+        read: impl FnOnce(&Offscreen, &GpuContext, wgpu::SubmissionIndex) -> Result<T, GpuError>,
+    ) -> Result<T, GpuError> {
+        let result = self
+            .render_inner(scene, None, COLOR_FORMAT, true)
+            .and_then(|submission| {
+                let offscreen = self.offscreen.as_ref().expect("rendered above");
+                read(offscreen, &self.ctx, submission)
+            });
+        if result.is_err() {
+            self.forget_gpu_state();
+        }
+        result
+    }
+
     /// After an error, drops every cached GPU object (targets, pipelines,
     /// uploads) so that an object left invalid cannot fail later frames;
     /// the next frame recreates what it needs.
@@ -472,32 +492,14 @@ impl Backend for GpuBackend {
     }
 
     fn render(&mut self, scene: &Scene) -> Result<Image, GpuError> {
-        let result = self
-            .render_inner(scene, None, COLOR_FORMAT, true)
-            .and_then(|submission| {
-                self.offscreen
-                    .as_ref()
-                    .expect("rendered above")
-                    .read(&self.ctx, submission)
-            });
-        if result.is_err() {
-            self.forget_gpu_state();
-        }
-        result
+        self.render_and_read(scene, |offscreen, ctx, submission| {
+            offscreen.read(ctx, submission)
+        })
     }
 
     fn render_into(&mut self, scene: &Scene, image: &mut Image) -> Result<(), GpuError> {
-        let result = self
-            .render_inner(scene, None, COLOR_FORMAT, true)
-            .and_then(|submission| {
-                self.offscreen
-                    .as_ref()
-                    .expect("rendered above")
-                    .read_into(&self.ctx, submission, image)
-            });
-        if result.is_err() {
-            self.forget_gpu_state();
-        }
-        result
+        self.render_and_read(scene, |offscreen, ctx, submission| {
+            offscreen.read_into(ctx, submission, image)
+        })
     }
 }

@@ -54,8 +54,8 @@ mod placement {
             return Vec::new();
         };
         let mut cpus: Vec<usize> = (0..CpuSet::MAX_CPU).filter(|&c| set.is_set(c)).collect();
-        // Stable: within each group, id order.
-        cpus.sort_by_key(|&c| first_sibling(c).is_some_and(|first| first != c));
+        // Stable: within each group, id order. Cached: each key reads sysfs.
+        cpus.sort_by_cached_key(|&c| first_sibling(c).is_some_and(|first| first != c));
         cpus
     }
 

@@ -249,9 +249,10 @@ pub(crate) fn rasterize_in_tile<A, V, FS>(
                 exact * t.inv_area
             };
             let (l0, l1, l2) = (lanes(0), lanes(1), lanes(2));
+            // `columns` exist only where the FMA is emulated.
             let depth = match &columns {
-                Some(columns) if !A::FUSED => columns.at4(row, x),
-                _ => t.depth.at4_with::<A>(x, y),
+                Some(columns) => columns.at4(row, x),
+                None => t.depth.at4_with::<A>(x, y),
             }
             .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
             let i = in_tile(x, y);
