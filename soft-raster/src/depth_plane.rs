@@ -10,7 +10,7 @@
 //! of the triangle's clamped bounding box ([`DepthPlane::exact`]).
 
 use crate::target::TILE;
-use shaders::cpu::{Arithmetic, Portable, fma, fma4, rounds_once};
+use shaders::cpu::{Arithmetic, Portable, fma, rounds_once};
 
 /// `z(x, y) = fma(dzdy, y − oy, fma(dzdx, x − ox, a0))`, with `(x, y)` on
 /// the setup's grid: pixel centres for one sample per pixel (pixel `i` at
@@ -133,13 +133,14 @@ impl DepthPlane {
         )
     }
 
-    /// [`at`](Self::at) at four points (multisampling: a pixel's samples).
+    /// [`at`](Self::at) at four points (multisampling: a pixel's
+    /// samples), with arithmetic `A` (the same bits).
     #[inline(always)]
-    pub(crate) fn at_points(&self, x: glam::Vec4, y: glam::Vec4) -> glam::Vec4 {
-        fma4(
+    pub(crate) fn at_points_with<A: Arithmetic>(&self, x: glam::Vec4, y: glam::Vec4) -> glam::Vec4 {
+        A::fma4(
             glam::Vec4::splat(self.dzdy),
             y - glam::Vec4::splat(self.oy),
-            fma4(
+            A::fma4(
                 glam::Vec4::splat(self.dzdx),
                 x - glam::Vec4::splat(self.ox),
                 glam::Vec4::splat(self.a0),
@@ -151,10 +152,10 @@ impl DepthPlane {
     /// reference of [`DepthColumns::at4`]).
     #[cfg(test)]
     pub(crate) fn at4(&self, x: glam::Vec4, y: f32) -> glam::Vec4 {
-        fma4(
+        shaders::cpu::fma4(
             glam::Vec4::splat(self.dzdy),
             glam::Vec4::splat(y - self.oy),
-            fma4(
+            shaders::cpu::fma4(
                 glam::Vec4::splat(self.dzdx),
                 x - glam::Vec4::splat(self.ox),
                 glam::Vec4::splat(self.a0),

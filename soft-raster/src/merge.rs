@@ -144,6 +144,24 @@ fn blend(mode: Blend, src: [f32; 4], dst: [f32; 4]) -> [f32; 4] {
     }
 }
 
+/// The stored code of `src` replacing an sRGB RGBA8 pixel (the common
+/// case of [`merge_srgb8`]; one code for all the samples a multisampled
+/// fragment writes). Branch-free: clamp in SIMD lanes (`max` with 0 first
+/// maps NaN to +0, and −0 to +0, whose codes are those of the scalar
+/// clamp of the other modes), then table lookups.
+#[inline(always)]
+pub(crate) fn replace_srgb8(enc: Srgb8Encoder, src: Color<LinearRgba>) -> [u8; 4] {
+    let c = glam::Vec4::from_array(src.to_array())
+        .max(glam::Vec4::ZERO)
+        .min(glam::Vec4::ONE);
+    [
+        enc.encode_unit(c.x),
+        enc.encode_unit(c.y),
+        enc.encode_unit(c.z),
+        unorm8_of_unit(c.w),
+    ]
+}
+
 /// Blends `src` over an sRGB RGBA8 pixel. As for a UNORM attachment, the
 /// source is clamped to [0, 1] before blending.
 #[inline(always)]
@@ -154,18 +172,7 @@ pub(crate) fn merge_srgb8(
     dst: &mut [u8; 4],
 ) {
     if mode == Blend::Replace {
-        // The common case, branch-free: clamp in SIMD lanes (`max` with 0
-        // first maps NaN to +0, and −0 to +0, whose codes are those of the
-        // scalar clamp below), then table lookups.
-        let c = glam::Vec4::from_array(src.to_array())
-            .max(glam::Vec4::ZERO)
-            .min(glam::Vec4::ONE);
-        *dst = [
-            enc.encode_unit(c.x),
-            enc.encode_unit(c.y),
-            enc.encode_unit(c.z),
-            unorm8_of_unit(c.w),
-        ];
+        *dst = replace_srgb8(enc, src);
         return;
     }
     let src = src

@@ -13,13 +13,15 @@
 
 use typed_math::Affine;
 
-use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8};
+use shaders::cpu::Arithmetic;
+
+use crate::merge::{Srgb8Encoder, merge_linear, merge_srgb8, replace_srgb8};
 use crate::quad::BatchShader;
 use crate::raster::{
     Batch, Interp, MAX_BATCH, TileCounts, depth_test4, push_fragment, shade_batch,
 };
 use crate::setup::{HALF, ONE, TriSetup};
-use crate::state::PipelineState;
+use crate::state::{Blend, PipelineState};
 use crate::target::{ColorTileMut, TileMut, in_tile};
 
 /// The Vulkan standard locations of 4 samples within a pixel, in sample
@@ -83,9 +85,17 @@ impl<V: Copy> SampleBatch<V> {
 
 /// [`rasterize_in_tile`](crate::raster::rasterize_in_tile) for a 4-sample
 /// tile: every pixel of the bounding box is tested at its four samples.
+///
+/// Pixels go in 2 × 2 quad order (top left, top right, bottom left, bottom
+/// right of each quad, quads left to right, pairs of rows top to bottom),
+/// and a batch is flushed only between quads: a fragment stage that takes
+/// derivatives then records each quad once for its four pixels (see
+/// [`shaders::derivatives`]), where row order shared a record between
+/// two. The fragments are distinct pixels of one triangle, so the order
+/// they merge in changes nothing.
 #[allow(clippy::too_many_arguments)]
-#[inline]
-pub(crate) fn rasterize_in_tile_4x<V, FS>(
+#[inline(always)]
+pub(crate) fn rasterize_in_tile_4x<A, V, FS>(
     t: &TriSetup,
     v: [&V; 3],
     tile: &mut TileMut<'_>,
@@ -95,6 +105,7 @@ pub(crate) fn rasterize_in_tile_4x<V, FS>(
     counts: &mut TileCounts,
     batch: &mut Option<SampleBatch<V>>,
 ) where
+    A: Arithmetic,
     V: Affine,
     FS: BatchShader<V>,
 {
@@ -107,52 +118,73 @@ pub(crate) fn rasterize_in_tile_4x<V, FS>(
     }
     let mut interp: Option<Interp<V>> = None;
     let ed = t.edges();
-    let step: [i64; 3] = core::array::from_fn(|i| ed.a[i] * ONE);
+    let step_x: [i64; 3] = core::array::from_fn(|i| ed.a[i] * ONE);
+    let step_y: [i64; 3] = core::array::from_fn(|i| ed.b[i] * ONE);
     // Per edge and sample: the offset of the edge value from the pixel
     // centre's, with the fill-rule bias.
     let off: [[i64; 4]; 3] = core::array::from_fn(|i| {
         core::array::from_fn(|s| ed.a[i] * OFFSET_X[s] + ed.b[i] * OFFSET_Y[s] + ed.bias[i])
     });
-    let sx = x0 as i64 * ONE + HALF;
-    let width = (x1 - x0 + 1) as usize;
     let lx = glam::Vec4::from_array(SAMPLE_LOCATIONS_4X.map(|p| p[0]));
     let ly = glam::Vec4::from_array(SAMPLE_LOCATIONS_4X.map(|p| p[1]));
-    for y in y0..=y1 {
-        let sy = y as i64 * ONE + HALF;
+    // Quads are aligned to even pixels; the tile's bounds are even, the
+    // triangle's need not be.
+    let (qx0, qy0) = (x0 & !1, y0 & !1);
+    let sx = qx0 as i64 * ONE + HALF;
+    for qy in (qy0..=y1).step_by(2) {
+        let sy = qy as i64 * ONE + HALF;
+        // The edge values at the centre of the quad's top-left pixel.
         let mut e: [i64; 3] = core::array::from_fn(|i| ed.a[i] * sx + ed.b[i] * sy + ed.c[i]);
-        if let Some(b) = batch.as_mut()
-            && b.batch.len + width > MAX_BATCH
-        {
-            flush_4x(b, t, interp.as_ref(), tile, state, fs, enc, counts);
-        }
-        let ys = glam::Vec4::splat(y as f32) + ly;
-        for x in x0..=x1 {
-            let cover = (0..4).fold(0u32, |m, s| {
-                let inside = (e[0] + off[0][s]) | (e[1] + off[1][s]) | (e[2] + off[2][s]) >= 0;
-                m | u32::from(inside) << s
-            });
-            if cover != 0 {
+        for qx in (qx0..=x1).step_by(2) {
+            if let Some(b) = batch.as_mut()
+                && b.batch.len + 4 > MAX_BATCH
+            {
+                flush_4x(b, t, interp.as_ref(), tile, state, fs, enc, counts);
+            }
+            for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                let (x, y) = (qx + dx, qy + dy);
+                if x < x0 || x > x1 || y > y1 || y < y0 {
+                    continue;
+                }
+                let e: [i64; 3] = core::array::from_fn(|i| {
+                    e[i] + i64::from(dx) * step_x[i] + i64::from(dy) * step_y[i]
+                });
+                // One sign per sample, of the three edges' values or'ed.
+                let signs: [i64; 4] = core::array::from_fn(|s| {
+                    (e[0] + off[0][s]) | (e[1] + off[1][s]) | (e[2] + off[2][s])
+                });
+                let cover = (0..4).fold(0u32, |m, s| m | u32::from(signs[s] >= 0) << s);
+                if cover == 0 {
+                    continue;
+                }
                 let depth = t
                     .depth
-                    .at_points(glam::Vec4::splat(x as f32) + lx, ys)
+                    .at_points_with::<A>(
+                        glam::Vec4::splat(x as f32) + lx,
+                        glam::Vec4::splat(y as f32) + ly,
+                    )
                     .clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
                 let i = in_tile(x, y) * 4;
                 let stored = glam::Vec4::from_slice(&tile.depth[i..i + 4]);
                 let pass = depth_test4(state, depth, stored).bitmask() & cover;
-                if pass != 0 {
-                    let interp = interp.get_or_insert_with(|| Interp::new(v));
-                    let b = batch.get_or_insert_with(|| SampleBatch::new(*v[0]));
-                    // Shaded at the pixel centre, even where it is outside.
-                    let l = e.map(|e| e as f32 * t.inv_area);
-                    let centre = t.depth.at(x as f32 + 0.5, y as f32 + 0.5).clamp(0.0, 1.0);
-                    let n = b.batch.len;
-                    push_fragment(t, interp, state, &mut b.batch, x, y, l, centre);
-                    b.masks[n] = pass as u8;
-                    b.depths[n] = depth;
+                if pass == 0 {
+                    continue;
                 }
+                let interp = interp.get_or_insert_with(|| Interp::new(v));
+                let b = batch.get_or_insert_with(|| SampleBatch::new(*v[0]));
+                // Shaded at the pixel centre, even where it is outside.
+                let l = e.map(|e| e as f32 * t.inv_area);
+                let centre = t
+                    .depth
+                    .at_with::<A>(x as f32 + 0.5, y as f32 + 0.5)
+                    .clamp(0.0, 1.0);
+                let n = b.batch.len;
+                push_fragment(t, interp, state, &mut b.batch, x, y, l, centre);
+                b.masks[n] = pass as u8;
+                b.depths[n] = depth;
             }
-            for (ei, si) in e.iter_mut().zip(step) {
-                *ei += si;
+            for (ei, si) in e.iter_mut().zip(step_x) {
+                *ei += 2 * si;
             }
         }
     }
@@ -187,20 +219,41 @@ fn flush_4x<V: Affine, FS>(
             continue;
         }
         let base = batch.index[k] as usize * 4;
+        let mask = b.masks[k];
+        if state.depth_write {
+            // Branch-free: the samples not written keep their depth.
+            let keep =
+                glam::BVec4A::new(mask & 1 != 0, mask & 2 != 0, mask & 4 != 0, mask & 8 != 0);
+            let depth = &mut tile.depth[base..base + 4];
+            glam::Vec4::select(keep, b.depths[k], glam::Vec4::from_slice(depth))
+                .write_to_slice(depth);
+        }
         let color = batch.colors[k];
-        for s in 0..4 {
-            if b.masks[k] >> s & 1 == 0 {
-                continue;
+        match &mut tile.color {
+            ColorTileMut::Srgb8(px) if state.blend == Blend::Replace => {
+                // One code for every sample the fragment writes.
+                let code = replace_srgb8(enc, color);
+                for s in 0..4 {
+                    if mask >> s & 1 != 0 {
+                        px[base + s] = code;
+                    }
+                }
             }
-            let i = base + s;
-            if state.depth_write {
-                tile.depth[i] = b.depths[k][s];
+            ColorTileMut::Srgb8(px) => {
+                for s in 0..4 {
+                    if mask >> s & 1 != 0 {
+                        merge_srgb8(enc, state.blend, color, &mut px[base + s]);
+                    }
+                }
             }
-            match &mut tile.color {
-                ColorTileMut::Srgb8(px) => merge_srgb8(enc, state.blend, color, &mut px[i]),
-                ColorTileMut::Linear(px) => merge_linear(state.blend, color, &mut px[i]),
-                ColorTileMut::None => {}
+            ColorTileMut::Linear(px) => {
+                for s in 0..4 {
+                    if mask >> s & 1 != 0 {
+                        merge_linear(state.blend, color, &mut px[base + s]);
+                    }
+                }
             }
+            ColorTileMut::None => {}
         }
     }
 }

@@ -745,7 +745,7 @@ where
         batch: &mut Option<SampleBatch<V>>,
     ) {
         let DrawStages { state, fs, enc } = self.0;
-        rasterize_in_tile_4x(t, v, tile, state, fs, enc, counts, batch)
+        rasterize_in_tile_4x::<A, V, FS>(t, v, tile, state, fs, enc, counts, batch)
     }
 }
 

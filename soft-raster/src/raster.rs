@@ -590,9 +590,17 @@ pub(crate) fn shade_batch<V: Affine, FS: BatchShader<V>>(
     if fs.wants_quads()
         && let Some((t, interp)) = triangle
     {
+        // Consecutive fragments of one quad (its pixels, where the tile
+        // pass goes in quad order) share its neighbours.
+        let mut last = None;
         for input in &batch.inputs[..n] {
             let (x, y) = (input.position.x() as u32, input.position.y() as u32);
-            batch.quads.push(neighbours(t, interp, state, x, y));
+            let quad = match (last, batch.quads.last()) {
+                (Some(key), Some(q)) if key == (x >> 1, y >> 1) => *q,
+                _ => neighbours(t, interp, state, x, y),
+            };
+            last = Some((x >> 1, y >> 1));
+            batch.quads.push(quad);
         }
     }
     let discard = fs.shade(
