@@ -105,6 +105,33 @@ pub fn round_ties_even_to_i64(x: f32) -> i64 {
         .saturating_sub(i64::from(down))
 }
 
+/// `floor(x)` as an integer and the fraction `x − floor(x)` above it,
+/// without the `floorf` library call baseline x86-64 compiles `f32::floor`
+/// to (texture and shadow-map filtering take one per coordinate). Below
+/// 2^23 in magnitude the truncation is exact in i32 and f32, and one is
+/// taken off where it rounded up; beyond, every f32 is an integer. The
+/// integer saturates as `x.floor() as i64` does (infinities give
+/// `i64::MIN`/`MAX`, NaN 0), with fraction 0.
+///
+/// ```
+/// use shaders::cpu::floor_split;
+/// assert_eq!(floor_split(2.75), (2, 0.75));
+/// assert_eq!(floor_split(-0.25), (-1, 0.75));
+/// assert_eq!(floor_split(f32::INFINITY), (i64::MAX, 0.0));
+/// assert_eq!(floor_split(f32::NAN), (0, 0.0));
+/// ```
+#[inline(always)]
+pub fn floor_split(x: f32) -> (i64, f32) {
+    if x.abs() < 8_388_608.0 {
+        let t = x as i32;
+        let f = t - i32::from(x < t as f32);
+        // `+ 0.0`: −0 has fraction +0, as `x − x.floor()` gives.
+        (i64::from(f), (x - f as f32) + 0.0)
+    } else {
+        (x as i64, 0.0)
+    }
+}
+
 /// How the viewport's fused multiply-add and the snap's rounding are
 /// computed. Every implementation gives the same bits (both operations are
 /// exactly specified); they differ in speed only. The fast one is used
@@ -297,6 +324,43 @@ mod tests {
                 check(x);
             }
         }
+    }
+
+    #[test]
+    fn floor_split_is_floor_and_the_fraction() {
+        let check = |x: f32| {
+            let f = x.floor();
+            let expected = if f.is_finite() {
+                (f as i64, x - f)
+            } else {
+                (f as i64, 0.0)
+            };
+            let got = floor_split(x);
+            assert!(
+                got.0 == expected.0 && got.1.to_bits() == expected.1.to_bits(),
+                "at {x:e}: {got:?} vs {expected:?}"
+            );
+        };
+        for i in -4096..=4096 {
+            let x = i as f32 / 8.0;
+            check(x);
+            check(f32::from_bits(x.to_bits() + 1));
+            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
+        }
+        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0, 9.3e18, 1e30] {
+            for d in -8..=8 {
+                let x = base + d as f32 * 0.5;
+                check(x);
+                check(-x);
+            }
+        }
+        for x in floats(0x9e37_79b9, 100_000) {
+            if !x.is_nan() {
+                check(x);
+            }
+        }
+        assert_eq!(floor_split(f32::NAN), (0, 0.0));
+        check(-0.0);
     }
 
     /// Fma (one lane and four), and rounding, over a stream with either

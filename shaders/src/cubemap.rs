@@ -262,7 +262,7 @@ impl CubeTexture {
             let sc = 2.0 * (x as f32 + 0.5) / n as f32 - 1.0;
             let tc = 2.0 * (y as f32 + 0.5) / n as f32 - 1.0;
             let (f, s, t) = select_face(face_direction(face, sc, tc));
-            let to_texel = |c: f32| ((c * n as f32).floor() as i64).clamp(0, n - 1);
+            let to_texel = |c: f32| crate::cpu::floor_split(c * n as f32).0.clamp(0, n - 1);
             (f, to_texel(s), to_texel(t))
         };
         let (x, y) = (x.clamp(0, n - 1), y.clamp(0, n - 1));
@@ -342,9 +342,8 @@ fn face_direction(face: usize, sc: f32, tc: f32) -> glam::Vec3 {
 /// `floor(x)` and the fraction above it; non-finite coordinates give
 /// texel 0 with no fraction (the caller clamps).
 fn split(x: f32) -> (i64, f32) {
-    let f = x.floor();
-    if f.is_finite() {
-        (f as i64, x - f)
+    if x.is_finite() {
+        crate::cpu::floor_split(x)
     } else {
         (0, 0.0)
     }

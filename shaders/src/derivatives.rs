@@ -26,13 +26,16 @@
 //!
 //! This gives the GPU's result for any expression that reaches `sample`
 //! (the finite differences are of the very values the shader computes),
-//! with two documented differences: a coordinate that depends on an
+//! with three documented differences: a coordinate that depends on an
 //! earlier sample (a dependent read) sees the base level in the record
-//! step rather than the filtered value, and a call that one lane of the
-//! quad does not reach (non-uniform control flow, undefined on a GPU) gets
-//! zero derivatives, i.e. the base level. The record step costs three
-//! extra runs of the fragment stage per quad (shared by the quad's pixels
-//! in a batch); programs without mipmapped textures never pay it.
+//! step rather than the filtered value; one computed from a shadow lookup
+//! sees every light lit (the record step runs without shadow maps, whose
+//! lookups it would otherwise pay for nothing); and a call that one lane
+//! of the quad does not reach (non-uniform control flow, undefined on a
+//! GPU) gets zero derivatives, i.e. the base level. The record step costs
+//! three extra runs of the fragment stage per quad (shared by the quad's
+//! pixels in a batch: the CPU rasterizer hands them out in quad order);
+//! programs without mipmapped textures never pay it.
 //!
 //! [`FragmentInput`]: crate::FragmentInput
 

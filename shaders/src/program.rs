@@ -542,9 +542,13 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
-        // Consecutive fragments of one quad (a row's pixel pairs) share
-        // its recorded derivatives.
+        // Consecutive fragments of one quad (the CPU rasterizer hands
+        // them out in quad order) share its recorded derivatives. The
+        // record step runs without shadow maps, every light lit: its
+        // lighting is thrown away, and only a texture coordinate computed
+        // from a shadow lookup would differ (as a dependent read does).
         let mut recorded = None;
+        let unshadowed = ShadowMaps::NONE;
         for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
             let key = quad_of(input.position);
             if recorded != Some(key) {
@@ -556,7 +560,7 @@ impl<P: Program> DynProgram for Erased<P> {
                         instance,
                         &params,
                         textures,
-                        shadow_maps,
+                        &unshadowed,
                         &v,
                         lane_input,
                     );

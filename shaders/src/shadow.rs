@@ -34,6 +34,7 @@
 use typed_math::{Aabb, ClipOf, Mat4, Model, Point2, Point3, Vec3, World};
 
 use crate::Uv;
+use crate::cpu::floor_split;
 use crate::error::SceneError;
 use crate::scene::{Instance, Light};
 
@@ -326,11 +327,10 @@ impl ShadowMaps {
         if !(tu.is_finite() && tv.is_finite()) {
             return 1.0;
         }
-        let (fu, fv) = (tu.floor(), tv.floor());
-        let (wu, wv) = (tu - fu, tv - fv);
+        let ((fu, wu), (fv, wv)) = (floor_split(tu), floor_split(tv));
         let clamp = |i: i64| i.clamp(0, size - 1) as usize;
-        let (x0, x1) = (clamp(fu as i64), clamp(fu as i64 + 1));
-        let (y0, y1) = (clamp(fv as i64), clamp(fv as i64 + 1));
+        let (x0, x1) = (clamp(fu), clamp(fu.saturating_add(1)));
+        let (y0, y1) = (clamp(fv), clamp(fv.saturating_add(1)));
         let row = self.size as usize;
         let lit = |x: usize, y: usize| {
             if reference <= map[y * row + x] {

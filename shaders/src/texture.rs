@@ -5,6 +5,7 @@
 use typed_math::{Color, LinearRgba, Point2};
 
 use crate::Uv;
+use crate::cpu::floor_split;
 use crate::error::ImageError;
 use crate::image::{Image, check_side, try_with_capacity};
 use crate::limits::MAX_TEXTURE_SIDE;
@@ -250,14 +251,20 @@ impl Texture {
         // Each coordinate is wrapped once (a division under `Repeat`), not
         // once per texel that uses it.
         let wrap = |i: i64, n: i64| match self.address {
+            // Power-of-two sizes (the usual) wrap with a mask, not a
+            // division: the same value in two's complement.
+            AddressMode::Repeat if n & (n - 1) == 0 => i & (n - 1),
             AddressMode::Repeat => i.rem_euclid(n),
             AddressMode::ClampToEdge => i.clamp(0, n - 1),
         };
         let texel = |i: i64, j: i64| texels[(j * w + i) as usize];
         match self.filter {
-            FilterMode::Nearest => texel(wrap(split(snap(x)).0, w), wrap(split(snap(y)).0, h)),
+            FilterMode::Nearest => texel(
+                wrap(floor_split(snap(x)).0, w),
+                wrap(floor_split(snap(y)).0, h),
+            ),
             FilterMode::Bilinear | FilterMode::Trilinear => {
-                let ((i, fx), (j, fy)) = (split(x - 0.5), split(y - 0.5));
+                let ((i, fx), (j, fy)) = (floor_split(x - 0.5), floor_split(y - 0.5));
                 let (i0, i1) = (wrap(i, w), wrap(i.saturating_add(1), w));
                 let (j0, j1) = (wrap(j, h), wrap(j.saturating_add(1), h));
                 let top = texel(i0, j0).lerp(texel(i1, j0), fx);
@@ -279,13 +286,4 @@ fn snap(x: f32) -> f32 {
     } else {
         x
     }
-}
-
-/// `floor(x)` as a texel index and the fraction above it. The cast
-/// saturates, so infinite and huge coordinates give `i64::MIN`/`MAX`
-/// (fraction 0) and NaN gives texel 0.
-fn split(x: f32) -> (i64, f32) {
-    let f = x.floor();
-    let frac = if f.is_finite() { x - f } else { 0.0 };
-    (f as i64, frac)
 }

@@ -61,6 +61,16 @@ fn a_missing_map_and_non_finite_coordinates_are_lit() {
 }
 
 #[test]
+fn huge_finite_coordinates_clamp_to_the_edge_texels() {
+    // Far beyond i64's range: the texel index saturates (the next texel's
+    // index once overflowed, a panic in debug builds) and clamps.
+    let maps = two_by_two();
+    assert_eq!(maps.compare(0, uv(1e30, 1e30), 0.5), 1.0);
+    assert_eq!(maps.compare(0, uv(-1e30, -1e30), 0.5), 0.0);
+    assert_eq!(maps.compare(0, uv(f32::MAX, 0.5), 0.5), 1.0);
+}
+
+#[test]
 fn map_memory_is_bounded() {
     assert!(ShadowMaps::new(0, 1).is_err());
     assert!(ShadowMaps::new(MAX_SHADOW_MAP_SIZE + 1, 1).is_err());
