@@ -242,24 +242,36 @@ pub(crate) fn shadow_uniform(
     })
 }
 
-/// The CPU's shadow maps: `layers` square depth maps of `size`² texels,
-/// row-major from the top-left, as the depth pass leaves them. The fragment
-/// stages read them through [`compare`](ShadowMaps::compare) (WGSL:
-/// `textureSampleCompareLevel` on a `texture_depth_2d_array`).
+/// The CPU's shadow maps: `layers` square depth maps of `size`² texels, as
+/// the depth pass leaves them. The fragment stages read them through
+/// [`compare`](ShadowMaps::compare) (WGSL: `textureSampleCompareLevel` on
+/// a `texture_depth_2d_array`).
+///
+/// Each map is stored in [`TILE`](ShadowMaps::TILE)² tiles, the tiles
+/// row-major from the top-left, each tile's texels row-major
+/// ([`texel_index`](ShadowMaps::texel_index)), the side padded to whole
+/// tiles: the layout of `soft-raster`'s depth target, so a depth pass hands
+/// its buffer over ([`swap_layer`](ShadowMaps::swap_layer)) instead of
+/// copying it, and the 2×2 texels of a lookup, and the lookups of nearby
+/// pixels, share cache lines and pages.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ShadowMaps {
     size: u32,
-    layers: u32,
-    depth: Vec<f32>,
+    /// Tiles per row (and per column).
+    tiles: u32,
+    layers: Vec<Vec<f32>>,
 }
 
 impl ShadowMaps {
+    /// The side of a storage tile, in texels.
+    pub const TILE: u32 = 64;
+
     /// No maps: what programs get when a scene casts no shadows (every
     /// lookup is lit, since no light refers to a map).
     pub const NONE: Self = Self {
         size: 0,
-        layers: 0,
-        depth: Vec::new(),
+        tiles: 0,
+        layers: Vec::new(),
     };
 
     /// `layers` maps of `size`² texels cleared to depth 1, checked against
@@ -270,16 +282,22 @@ impl ShadowMaps {
                 "{layers} shadow maps of {size}² texels exceed the limits ({MAX_SHADOW_MAPS} of at most {MAX_SHADOW_MAP_SIZE}²)"
             )));
         }
-        let n = (size as usize) * (size as usize) * layers;
-        let mut depth = Vec::new();
-        depth.try_reserve_exact(n).map_err(|_| {
-            SceneError::InvalidShadows(format!("out of memory for {n} shadow-map texels"))
-        })?;
-        depth.resize(n, 1.0);
+        let tiles = size.div_ceil(Self::TILE);
+        let n = (tiles as usize * Self::TILE as usize).pow(2);
+        let layers = (0..layers)
+            .map(|_| {
+                let mut depth = Vec::new();
+                depth.try_reserve_exact(n).map_err(|_| {
+                    SceneError::InvalidShadows(format!("out of memory for {n} shadow-map texels"))
+                })?;
+                depth.resize(n, 1.0);
+                Ok(depth)
+            })
+            .collect::<Result<_, SceneError>>()?;
         Ok(Self {
             size,
-            layers: layers as u32,
-            depth,
+            tiles,
+            layers,
         })
     }
 
@@ -290,25 +308,59 @@ impl ShadowMaps {
 
     /// Number of maps.
     pub fn layers(&self) -> usize {
-        self.layers as usize
+        self.layers.len()
     }
 
-    /// The texels of map `layer`, row-major (`None` past the last map).
+    /// Where texel `(x, y)` (`x`, `y` below [`size`](Self::size)) is stored
+    /// in a layer: tile by tile, row-major in each (see [`ShadowMaps`]).
+    ///
+    /// ```
+    /// use shaders::ShadowMaps;
+    /// let maps = ShadowMaps::new(100, 1).unwrap(); // 2 × 2 tiles of 64²
+    /// assert_eq!(maps.texel_index(3, 1), 64 + 3);
+    /// assert_eq!(maps.texel_index(64, 0), 64 * 64);
+    /// assert_eq!(maps.texel_index(0, 64), 2 * 64 * 64);
+    /// ```
+    #[inline(always)]
+    pub fn texel_index(&self, x: u32, y: u32) -> usize {
+        const { assert!(ShadowMaps::TILE.is_power_of_two()) };
+        let shift = Self::TILE.trailing_zeros();
+        let tile = (y >> shift) as usize * self.tiles as usize + (x >> shift) as usize;
+        let within = ((y & (Self::TILE - 1)) << shift | (x & (Self::TILE - 1))) as usize;
+        tile * (Self::TILE * Self::TILE) as usize + within
+    }
+
+    /// The stored texels of map `layer` (`None` past the last map), in the
+    /// tiled layout of [`texel_index`](Self::texel_index).
     pub fn layer(&self, layer: usize) -> Option<&[f32]> {
-        if layer >= self.layers() {
-            return None;
-        }
-        let n = (self.size as usize) * (self.size as usize);
-        self.depth.get(layer * n..(layer + 1) * n)
+        self.layers.get(layer).map(Vec::as_slice)
     }
 
-    /// The texels of map `layer`, to be filled by a depth pass.
+    /// The stored texels of map `layer`, to be filled by a depth pass.
     pub fn layer_mut(&mut self, layer: usize) -> Option<&mut [f32]> {
-        if layer >= self.layers() {
-            return None;
+        self.layers.get_mut(layer).map(Vec::as_mut_slice)
+    }
+
+    /// Exchanges the storage of map `layer` with `texels`, a buffer of the
+    /// same length in the same layout (a depth pass's target): the pass's
+    /// depth becomes the map without a copy, and the pass gets the old
+    /// map's buffer to draw the next one into.
+    pub fn swap_layer(&mut self, layer: usize, texels: &mut Vec<f32>) -> Result<(), SceneError> {
+        let count = self.layers();
+        let Some(stored) = self.layers.get_mut(layer) else {
+            return Err(SceneError::InvalidShadows(format!(
+                "no shadow map {layer}: there are {count}"
+            )));
+        };
+        if stored.len() != texels.len() {
+            return Err(SceneError::InvalidShadows(format!(
+                "a buffer of {} texels for a shadow map stored in {}",
+                texels.len(),
+                stored.len()
+            )));
         }
-        let n = (self.size as usize) * (self.size as usize);
-        self.depth.get_mut(layer * n..(layer + 1) * n)
+        core::mem::swap(stored, texels);
+        Ok(())
     }
 
     /// 2×2 percentage-closer filtering, as a comparison sampler with linear
@@ -331,9 +383,9 @@ impl ShadowMaps {
         let clamp = |i: i64| i.clamp(0, size - 1) as usize;
         let (x0, x1) = (clamp(fu), clamp(fu.saturating_add(1)));
         let (y0, y1) = (clamp(fv), clamp(fv.saturating_add(1)));
-        let row = self.size as usize;
         let lit = |x: usize, y: usize| {
-            if reference <= map[y * row + x] {
+            // In bounds: both below `size`.
+            if reference <= map[self.texel_index(x as u32, y as u32)] {
                 1.0f32
             } else {
                 0.0

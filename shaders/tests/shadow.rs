@@ -16,10 +16,44 @@ fn uv(u: f32, v: f32) -> Point2<Uv> {
 /// A 2×2 map: depth 0.25 on the left column, 0.75 on the right.
 fn two_by_two() -> ShadowMaps {
     let mut maps = ShadowMaps::new(2, 1).unwrap();
-    maps.layer_mut(0)
-        .unwrap()
-        .copy_from_slice(&[0.25, 0.75, 0.25, 0.75]);
+    let index: Vec<usize> = (0..4).map(|i| maps.texel_index(i % 2, i / 2)).collect();
+    let layer = maps.layer_mut(0).unwrap();
+    for (i, d) in index.into_iter().zip([0.25, 0.75, 0.25, 0.75]) {
+        layer[i] = d;
+    }
     maps
+}
+
+#[test]
+fn maps_are_stored_in_tiles_and_swap_whole_layers() {
+    // 100² texels: 2 × 2 tiles of 64², every texel at its own index.
+    let mut maps = ShadowMaps::new(100, 2).unwrap();
+    let tile = (ShadowMaps::TILE * ShadowMaps::TILE) as usize;
+    assert_eq!(maps.layer(0).unwrap().len(), 4 * tile);
+    let mut seen = vec![false; 4 * tile];
+    for y in 0..100 {
+        for x in 0..100 {
+            let i = maps.texel_index(x, y);
+            assert!(
+                !std::mem::replace(&mut seen[i], true),
+                "({x}, {y}) shares {i}"
+            );
+        }
+    }
+    // A lookup reads the texel at its index: make (70, 10) the only one
+    // nearer than 0.5 and look it up at its centre.
+    let i = maps.texel_index(70, 10);
+    let mut texels = vec![1.0; 4 * tile];
+    texels[i] = 0.25;
+    maps.swap_layer(1, &mut texels).unwrap();
+    assert!(texels.iter().all(|&d| d == 1.0), "the old layer comes back");
+    let centre = |t: u32| (t as f32 + 0.5) / 100.0;
+    assert_eq!(maps.compare(1, uv(centre(70), centre(10)), 0.5), 0.0);
+    assert_eq!(maps.compare(1, uv(centre(71), centre(10)), 0.5), 1.0);
+    assert_eq!(maps.compare(0, uv(centre(70), centre(10)), 0.5), 1.0);
+    // Only a buffer of the layer's length, and only an existing layer.
+    assert!(maps.swap_layer(0, &mut vec![1.0; 100 * 100]).is_err());
+    assert!(maps.swap_layer(2, &mut vec![1.0; 4 * tile]).is_err());
 }
 
 #[test]

@@ -2,7 +2,9 @@
 //! drawn by this crate's rasterizer into a depth target of the map's size,
 //! from the light's clip space, with the depth vertex stage of
 //! [`shaders::shadow`] (the one the GPU backend runs too), both faces, depth
-//! `Less`. The depth buffer becomes a layer of [`ShadowMaps`].
+//! `Less`. The depth buffer becomes a layer of [`ShadowMaps`], exchanged
+//! for the layer's old buffer rather than copied (both are stored in tiles
+//! of [`TILE`]²).
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -32,28 +34,8 @@ fn rasterizer_clip(p: ClipPointOf<shaders::LightView>) -> ClipPoint {
     ClipPoint::new(p.x(), p.y(), p.z(), p.w())
 }
 
-/// The target's depth buffer (stored tile by tile) into `out`, row-major:
-/// each row of a tile is contiguous, so the copy goes a tile row at a time.
-fn copy_depth(target: &Target, out: &mut [f32]) {
-    let (w, h) = (target.width(), target.height());
-    for (y, row) in out
-        .chunks_exact_mut(w as usize)
-        .take(h as usize)
-        .enumerate()
-    {
-        for x0 in (0..w).step_by(TILE as usize) {
-            let n = TILE.min(w - x0) as usize;
-            let from = target.offset(x0, y as u32);
-            let to = &mut row[x0 as usize..x0 as usize + n];
-            if target.is_stale(from) {
-                // Nothing drew into this tile: it holds the clear depth.
-                to.fill(target.stored_depth(from));
-            } else {
-                to.copy_from_slice(&target.depth[from..from + n]);
-            }
-        }
-    }
-}
+// The depth target's buffer becomes a map layer as it is.
+const _: () = assert!(TILE == ShadowMaps::TILE);
 
 impl ShadowPass {
     /// Renders the frame's `shadow_count` maps and returns them
@@ -106,8 +88,9 @@ impl ShadowPass {
                     },
                 )?;
             }
-            let layer = maps.layer_mut(k).expect("allocated for `count` layers");
-            copy_depth(target, layer);
+            // One sample per pixel, `size`² pixels in tiles of `TILE`²: the
+            // layer's length and layout.
+            maps.swap_layer(k, target.settled_depth_mut())?;
         }
         Ok(maps)
     }

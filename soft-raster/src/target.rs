@@ -285,6 +285,15 @@ impl Target {
         }
     }
 
+    /// The depth buffer with every clear written, to be exchanged for
+    /// another of the same length (the shadow pass hands it to its
+    /// [`ShadowMaps`](shaders::ShadowMaps) layer, which shares the layout:
+    /// tiles of [`TILE`]², row-major, for one sample per pixel).
+    pub(crate) fn settled_depth_mut(&mut self) -> &mut Vec<f32> {
+        self.settle();
+        &mut self.depth
+    }
+
     /// Whether the sample at storage index `i` still holds the last clear
     /// (its tile was not written since).
     #[inline]
