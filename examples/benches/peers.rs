@@ -11,6 +11,7 @@
 //! PEERS_ROUNDS=11 cargo bench -p examples --features gpu --bench peers
 //! cargo bench -p examples --bench peers                            # CPU peers only
 //! PEERS_CELLS=2k cargo bench -p examples --features gpu --bench peers  # cells whose label has "2k"
+//! PEERS_CELLS=showcase+bunny cargo bench -p examples --features gpu --bench peers  # either
 //! PEERS_ONLY=Soft1,Euc cargo bench -p examples --bench peers  # these renderers only (profiling)
 //! ```
 //!
@@ -431,8 +432,10 @@ fn main() {
     let mut soft2 = SoftBackend::with_threads(2).expect("2 threads");
     #[cfg(feature = "gpu")]
     let mut gpu = gpu_backend::GpuBackend::new().expect("a Vulkan adapter (lavapipe)");
-    // `PEERS_CELLS=2k` keeps only the cells whose label contains "2k".
+    // `PEERS_CELLS=2k` keeps only the cells whose label contains "2k";
+    // `PEERS_CELLS=showcase+bunny` those with either (labels have commas).
     let only = std::env::var("PEERS_CELLS").unwrap_or_default();
+    let wanted = |label: &str| only.split('+').any(|part| label.contains(part.trim()));
     // `PEERS_ONLY=Soft1,Euc` times only these renderers (names as in
     // `Peer`), e.g. to profile one of them.
     let renderers = std::env::var("PEERS_ONLY").unwrap_or_default();
@@ -441,7 +444,7 @@ fn main() {
     };
     let before = load();
     let mut rows = Vec::new();
-    for cell in cells(quick).into_iter().filter(|c| c.label.contains(&only)) {
+    for cell in cells(quick).into_iter().filter(|c| wanted(&c.label)) {
         let mut r = Renderers::new(
             &cell,
             &mut soft1,

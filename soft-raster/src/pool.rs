@@ -26,21 +26,29 @@ use crate::error::DrawError;
 /// A pool of `threads` workers, each pinned to a CPU (see the module).
 pub(crate) fn pinned_pool(threads: usize) -> Result<rayon::ThreadPool, DrawError> {
     let cpus = placement::allowed_cpus();
+    let threads = threads.max(1);
+    // The pool's slots are taken at once, when it is built, and worker `i`
+    // gets the `i`-th: taken as each worker started, the slots of pools
+    // built together interleaved, and both workers of a two-thread pool
+    // could land on one CPU (they did, in about half the peers runs, with
+    // the 1-thread pool built just before: 2 threads then ran as one).
+    let first = take_slots(threads);
     rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
-        .start_handler(move |_| {
+        .num_threads(threads)
+        .start_handler(move |worker| {
             if !cpus.is_empty() {
-                placement::pin_current_thread(cpus[next_slot() % cpus.len()]);
+                placement::pin_current_thread(cpus[first.wrapping_add(worker) % cpus.len()]);
             }
         })
         .build()
         .map_err(|e| DrawError::ThreadPool(e.to_string()))
 }
 
-/// The next CPU slot, counted over all pools of the process.
-fn next_slot() -> usize {
+/// The first of `n` consecutive CPU slots, counted over all pools of the
+/// process.
+fn take_slots(n: usize) -> usize {
     static NEXT: AtomicUsize = AtomicUsize::new(0);
-    NEXT.fetch_add(1, Ordering::Relaxed)
+    NEXT.fetch_add(n, Ordering::Relaxed)
 }
 
 #[cfg(target_os = "linux")]
@@ -121,6 +129,39 @@ mod tests {
                 assert!(allowed.contains(&cpus[0]), "{cpus:?} outside {allowed:?}");
             } else {
                 assert_eq!(cpus, all, "an unpinnable worker keeps the allowed CPUs");
+            }
+        }
+    }
+
+    #[test]
+    fn the_workers_of_a_pool_get_distinct_cpus_when_pools_are_built_together() {
+        let allowed = placement::allowed_cpus();
+        if allowed.len() < 2 {
+            return; // One CPU: nothing to spread over.
+        }
+        let affinity = || {
+            let set = rustix::thread::sched_getaffinity(None).expect("affinity");
+            (0..rustix::thread::CpuSet::MAX_CPU)
+                .filter(|&c| set.is_set(c))
+                .collect::<Vec<usize>>()
+        };
+        for _ in 0..20 {
+            // Pools built at once on several threads, as a benchmark
+            // building a 1-thread and a 2-thread renderer does.
+            let pools: Vec<rayon::ThreadPool> = (0..3)
+                .map(|k| std::thread::spawn(move || pinned_pool(1 + k % 2).expect("pool")))
+                .collect::<Vec<_>>()
+                .into_iter()
+                .map(|h| h.join().expect("builder"))
+                .collect();
+            for pool in &pools {
+                let mut cpus: Vec<Vec<usize>> = pool.broadcast(|_| affinity());
+                if cpus.iter().any(|c| c.len() != 1) {
+                    return; // This system refuses pinning (checked above).
+                }
+                cpus.sort_unstable();
+                cpus.dedup();
+                assert_eq!(cpus.len(), pool.current_num_threads(), "{cpus:?}");
             }
         }
     }
