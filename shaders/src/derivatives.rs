@@ -35,7 +35,12 @@
 //! GPU) gets zero derivatives, i.e. the base level. The record step costs
 //! three extra runs of the fragment stage per quad (shared by the quad's
 //! pixels in a batch: the CPU rasterizer hands them out in quad order);
-//! programs without mipmapped textures never pay it.
+//! programs without mipmapped textures never pay it, nor do those whose
+//! every lookup is `texture.sample(v.field)` of a varyings field, run once
+//! per invocation ([`Program::DIRECT_SAMPLES`](crate::Program::DIRECT_SAMPLES),
+//! found by `shader!`): the recorded coordinates would be that field at
+//! the three pixels, which the quad's varyings already hold, so their
+//! differences are taken directly ([`set_quad`]).
 //!
 //! [`FragmentInput`]: crate::FragmentInput
 
@@ -168,6 +173,19 @@ pub fn record_quad(mut lane: impl FnMut(usize)) {
                 .zip(bl)
                 .map(|((tl, tr), bl)| (*tr - *tl, *bl - *tl)),
         );
+    });
+}
+
+/// Keeps the derivatives of a quad whose lookups' coordinates are known
+/// without recording (each call's top-right, bottom-left and top-left
+/// coordinate, in call order), for [`replay`]: what [`record_quad`] keeps
+/// after recording those coordinates.
+pub fn set_quad(calls: impl Iterator<Item = (glam::Vec2, glam::Vec2, glam::Vec2)>) {
+    STATE.with(|s| {
+        let s = &mut *s.borrow_mut();
+        s.derivs.clear();
+        s.derivs
+            .extend(calls.map(|(tr, bl, tl)| (tr - tl, bl - tl)));
     });
 }
 

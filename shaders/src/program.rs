@@ -20,6 +20,7 @@ use std::sync::Arc;
 
 use typed_math::{Affine, ClipPoint, Color, Linear, LinearRgba, Point2, Screen};
 
+use crate::Uv;
 use crate::derivatives::{QuadNeighbours, quad_of, record_quad, replay};
 use crate::layout::{GpuField, WgslMember, WgslStruct, WgslType, read_plain};
 use crate::shadow::{MAX_SHADOW_MAPS, ShadowMaps, ShadowUniform};
@@ -178,6 +179,24 @@ pub trait Program: Send + Sync + 'static {
     /// not. `shader!` finds them in the fragment stage's body; the CPU
     /// backend ignores it.
     const FRAGMENT_READS: Option<&'static [&'static str]> = None;
+    /// The texture slots of the fragment stage's lookups, in call order,
+    /// when each is `texture.sample(v.field)` of a 2D texture, run once per
+    /// invocation; `None` (the default) otherwise. The CPU backend then
+    /// takes the derivatives of a quad's lookups from the quad's varyings
+    /// ([`direct_sample_coordinate`](Program::direct_sample_coordinate))
+    /// instead of recording them by running the stage on three more pixels
+    /// ([`derivatives`](crate::derivatives)): the same values, since the
+    /// recorded coordinate is that field. `shader!` finds them in the
+    /// stage's body.
+    const DIRECT_SAMPLES: Option<&'static [usize]> = None;
+
+    /// The coordinate of lookup `call` of [`DIRECT_SAMPLES`](Program::DIRECT_SAMPLES)
+    /// in `varyings` (the origin past the last).
+    #[inline(always)]
+    fn direct_sample_coordinate(varyings: &Self::Varyings, call: usize) -> Point2<Uv> {
+        let _ = (varyings, call);
+        Point2::new(0.0, 0.0)
+    }
 
     /// The translated WGSL functions, those of the libraries the program
     /// uses first, each source once.
@@ -542,6 +561,22 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
+        if let Some(slots) = P::DIRECT_SAMPLES {
+            shade_direct_quads::<P>(
+                frame,
+                instance,
+                &params,
+                textures,
+                shadow_maps,
+                slots,
+                inputs,
+                varyings,
+                quads,
+                out,
+            );
+            tone_map_batch(frame, out);
+            return;
+        }
         // Consecutive fragments of one quad (the CPU rasterizer hands
         // them out in quad order) share its recorded derivatives. The
         // record step runs without shadow maps, every light lit: its
@@ -573,6 +608,47 @@ impl<P: Program> DynProgram for Erased<P> {
             });
         }
         tone_map_batch(frame, out);
+    }
+}
+
+/// [`DynProgram::shade_fragments_quads`] of a program whose lookups are
+/// [`DIRECT_SAMPLES`](Program::DIRECT_SAMPLES): each quad's derivatives
+/// from its varyings, then the fragments replayed with them (consecutive
+/// fragments of one quad share them, as recorded ones).
+#[allow(clippy::too_many_arguments)]
+fn shade_direct_quads<P: Program>(
+    frame: &FrameUniforms,
+    instance: &InstanceUniforms,
+    params: &P::Params,
+    textures: &[Arc<Texture>],
+    shadow_maps: &ShadowMaps,
+    slots: &[usize],
+    inputs: &[FragmentInput],
+    varyings: &[VaryingBlock],
+    quads: &[QuadNeighbours<VaryingBlock>],
+    out: &mut [Color<LinearRgba>],
+) {
+    let mut current = None;
+    for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
+        let key = quad_of(input.position);
+        if current != Some(key) {
+            let lanes = quad.varyings.map(|b| P::Varyings::from_block(&b));
+            // Only trilinear lookups take derivatives (as when recorded).
+            let trilinear = slots.iter().enumerate().filter(|(_, slot)| {
+                textures
+                    .get(**slot)
+                    .is_some_and(|t| t.filter() == crate::FilterMode::Trilinear)
+            });
+            crate::derivatives::set_quad(trilinear.map(|(call, _)| {
+                let at = |lane: usize| P::direct_sample_coordinate(&lanes[lane], call).to_glam();
+                (at(1), at(2), at(0))
+            }));
+            current = Some(key);
+        }
+        let v = P::Varyings::from_block(v);
+        *o = replay(|| {
+            P::fragment_with_shadows(frame, instance, params, textures, shadow_maps, &v, input)
+        });
     }
 }
 

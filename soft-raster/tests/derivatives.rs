@@ -50,6 +50,64 @@ mod scaled_sample {
     }
 }
 
+/// The texture at the varying coordinates, read straight from the
+/// varyings: its derivatives come from the quad's varyings, unrecorded.
+mod direct_sample {
+    use shaders::shader_ops::prelude::*;
+    use shaders::{Texture, Uv, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba, Point2};
+
+    shaders::shader! {
+        shaders::varyings! {
+            /// Texture coordinates.
+            pub struct UvVaryings {
+                pub uv: Point2<Uv>,
+            }
+        }
+
+        /// The standard projection, so the coordinates vary in perspective.
+        #[vertex]
+        pub fn vertex(instance: &shaders::InstanceUniforms, v: Vertex) -> (ClipPoint, UvVaryings) {
+            (instance.model_to_clip.project(v.position), UvVaryings { uv: v.uv })
+        }
+
+        /// The texture at the coordinates.
+        #[fragment]
+        pub fn fragment(map: &Texture, v: UvVaryings) -> Color<LinearRgba> {
+            map.sample(v.uv)
+        }
+    }
+}
+
+/// [`direct_sample`] with the coordinates rebuilt from their components:
+/// the same values, but not a varyings field, so recorded.
+mod recorded_sample {
+    use shaders::shader_ops::prelude::*;
+    use shaders::{Texture, Uv, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba, Point2};
+
+    shaders::shader! {
+        shaders::varyings! {
+            /// Texture coordinates.
+            pub struct UvVaryings {
+                pub uv: Point2<Uv>,
+            }
+        }
+
+        /// As `direct_sample`'s.
+        #[vertex]
+        pub fn vertex(instance: &shaders::InstanceUniforms, v: Vertex) -> (ClipPoint, UvVaryings) {
+            (instance.model_to_clip.project(v.position), UvVaryings { uv: v.uv })
+        }
+
+        /// The texture at the same coordinates, rebuilt.
+        #[fragment]
+        pub fn fragment(map: &Texture, v: UvVaryings) -> Color<LinearRgba> {
+            map.sample(Point2::new(v.uv.x(), v.uv.y()))
+        }
+    }
+}
+
 const SIZE: u32 = 64;
 
 /// A target-filling quad (two triangles) whose coordinates run from 0 to
@@ -206,4 +264,50 @@ fn quad_neighbours_are_the_triangles_interpolation() {
         )
         .unwrap();
     assert!(checked.into_inner() > 100);
+}
+
+#[test]
+fn derivatives_from_the_varyings_are_the_recorded_ones() {
+    use shaders::Program;
+    assert_eq!(direct_sample::Shader::DIRECT_SAMPLES, Some(&[0usize][..]));
+    assert_eq!(recorded_sample::Shader::DIRECT_SAMPLES, None);
+    // A floor seen at a grazing angle: every level of detail from 0 up,
+    // changing within quads, at one and four samples per pixel.
+    let floor = shaders::generate::plane(8.0, 8.0, 1, 1).unwrap();
+    let uvs = floor
+        .uvs()
+        .iter()
+        .map(|uv| Point2::new(uv.x() * 12.0, uv.y() * 12.0))
+        .collect();
+    let floor = Arc::new(floor.with_uvs(uvs).unwrap());
+    let checker = texel_checker(FilterMode::Trilinear);
+    for samples in [1, 4] {
+        let render = |material: Material| {
+            let camera = Camera::look_at(
+                Point3::new(0.3, 0.6, 3.5),
+                Point3::new(0.0, 0.0, -1.0),
+                degs(50.0),
+                96,
+                64,
+            )
+            .unwrap();
+            let mut scene = Scene::new(camera);
+            scene.samples = samples;
+            scene.add(Instance {
+                mesh: floor.clone(),
+                transform: Mat4::IDENTITY,
+                material: material.with_texture(checker.clone()),
+            });
+            SoftBackend::with_threads(2)
+                .unwrap()
+                .render(&scene)
+                .unwrap()
+        };
+        let direct = render(Material::custom::<direct_sample::Shader>(shaders::NoParams));
+        let recorded = render(Material::custom::<recorded_sample::Shader>(
+            shaders::NoParams,
+        ));
+        assert_eq!(direct, recorded, "{samples} samples");
+        assert!(distinct(&direct).len() > 20, "a textured floor was drawn");
+    }
 }
