@@ -192,9 +192,18 @@ pub fn set_quad(calls: impl Iterator<Item = (glam::Vec2, glam::Vec2, glam::Vec2)
 /// Runs `fragment` with the derivatives of the last [`record_quad`]: the
 /// `k`-th trilinear `sample` call gets those of the `k`-th recorded call.
 pub fn replay<T>(fragment: impl FnOnce() -> T) -> T {
+    replay_counted(fragment).0
+}
+
+/// [`replay`], also returning how many trilinear `sample` calls asked for
+/// derivatives (a check for the eight-lane replay, whose lane `k` of call
+/// `c` takes entry `8c + k`).
+pub fn replay_counted<T>(fragment: impl FnOnce() -> T) -> (T, usize) {
     let _reset = Reset;
     set_mode(Mode::Replay);
-    fragment()
+    let value = fragment();
+    let calls = STATE.with(|s| s.try_borrow().map_or(0, |s| s.calls));
+    (value, calls)
 }
 
 /// The level of detail of a texture of `size` texels sampled with

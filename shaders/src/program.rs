@@ -512,6 +512,7 @@ impl<P: Program> DynProgram for Erased<P> {
                 inputs,
                 varyings,
                 out: &mut *out,
+                quads: None,
             });
         } else {
             for ((o, input), v) in out.iter_mut().zip(inputs).zip(varyings) {
@@ -562,6 +563,26 @@ impl<P: Program> DynProgram for Erased<P> {
         }
         let params = read_params::<P>(params);
         if let Some(slots) = P::DIRECT_SAMPLES {
+            if P::WIDE
+                && let Some((calls, count)) = trilinear_calls(slots, textures)
+            {
+                crate::cpu::run_wide(ShadeLanes::<P> {
+                    frame,
+                    instance,
+                    params: &params,
+                    textures,
+                    shadow_maps,
+                    inputs,
+                    varyings,
+                    out: &mut *out,
+                    quads: Some(DirectQuads {
+                        quads,
+                        trilinear: &calls[..count],
+                    }),
+                });
+                tone_map_batch(frame, out);
+                return;
+            }
             shade_direct_quads::<P>(
                 frame,
                 instance,
@@ -632,17 +653,15 @@ fn shade_direct_quads<P: Program>(
     for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
         let key = quad_of(input.position);
         if current != Some(key) {
-            let lanes = quad.varyings.map(|b| P::Varyings::from_block(&b));
             // Only trilinear lookups take derivatives (as when recorded).
             let trilinear = slots.iter().enumerate().filter(|(_, slot)| {
                 textures
                     .get(**slot)
                     .is_some_and(|t| t.filter() == crate::FilterMode::Trilinear)
             });
-            crate::derivatives::set_quad(trilinear.map(|(call, _)| {
-                let at = |lane: usize| P::direct_sample_coordinate(&lanes[lane], call).to_glam();
-                (at(1), at(2), at(0))
-            }));
+            crate::derivatives::set_quad(
+                trilinear.map(|(call, _)| direct_derivatives::<P>(&quad.varyings, call)),
+            );
             current = Some(key);
         }
         let v = P::Varyings::from_block(v);
@@ -665,19 +684,74 @@ struct ShadeLanes<'a, P: Program> {
     inputs: &'a [FragmentInput],
     varyings: &'a [VaryingBlock],
     out: &'a mut [Color<LinearRgba>],
+    /// For a program of [`DIRECT_SAMPLES`](Program::DIRECT_SAMPLES) with
+    /// mipmapped textures: each fragment's quad, and which of its lookups
+    /// are trilinear (those take derivatives).
+    quads: Option<DirectQuads<'a>>,
 }
 
-impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
-    type Output = ();
+/// The quads of a batch whose lookups take derivatives from varyings.
+struct DirectQuads<'a> {
+    quads: &'a [QuadNeighbours<VaryingBlock>],
+    /// The calls of `DIRECT_SAMPLES` whose texture is trilinear.
+    trilinear: &'a [usize],
+}
+
+/// The calls of `P::DIRECT_SAMPLES` (`slots`) whose texture is trilinear,
+/// the only ones that ask for derivatives (as when recorded), at most
+/// [`MAX_DIRECT_CALLS`] (more go the recorded way).
+fn trilinear_calls(
+    slots: &[usize],
+    textures: &[Arc<Texture>],
+) -> Option<([usize; MAX_DIRECT_CALLS], usize)> {
+    let mut calls = [0; MAX_DIRECT_CALLS];
+    let mut n = 0;
+    for (call, slot) in slots.iter().enumerate() {
+        if textures
+            .get(*slot)
+            .is_some_and(|t| t.filter() == crate::FilterMode::Trilinear)
+        {
+            *calls.get_mut(n)? = call;
+            n += 1;
+        }
+    }
+    Some((calls, n))
+}
+
+/// The most trilinear lookups per fragment the eight-lane replay takes.
+const MAX_DIRECT_CALLS: usize = 8;
+
+/// The derivatives of lookup `call` of `P::DIRECT_SAMPLES` across `quad`:
+/// top right minus top left, bottom left minus top left (what recording
+/// gives: the coordinate is that varyings field at each pixel).
+#[inline(always)]
+fn direct_derivatives<P: Program>(
+    quad: &[VaryingBlock; 3],
+    call: usize,
+) -> (glam::Vec2, glam::Vec2, glam::Vec2) {
+    let at = |lane: usize| {
+        P::direct_sample_coordinate(&P::Varyings::from_block(&quad[lane]), call).to_glam()
+    };
+    (at(1), at(2), at(0))
+}
+
+impl<P: Program> ShadeLanes<'_, P> {
+    /// The group of fragments `first ..` (of `n`; `varyings` and `inputs`
+    /// padded past the last) in lanes. With quads, each lane's lookups get
+    /// its quad's derivatives: call `c` of lane `k` is the `LANES · c + k`-th
+    /// `sample` of the group (a `DIRECT_SAMPLES` stage runs each lookup
+    /// once, for the lanes in order); a group whose count differs is
+    /// shaded again one fragment at a time.
     #[inline(always)]
-    fn run<A: crate::cpu::Arithmetic>(self) {
+    fn shade_group(
+        &self,
+        n: usize,
+        first: usize,
+        varyings: &[VaryingBlock; crate::wide::LANES],
+        inputs: &[FragmentInput; crate::wide::LANES],
+    ) -> [Color<LinearRgba>; crate::wide::LANES] {
         use crate::wide::LANES;
-        let n = self
-            .out
-            .len()
-            .min(self.inputs.len())
-            .min(self.varyings.len());
-        let shade = |varyings: &[VaryingBlock; LANES], inputs: &[FragmentInput; LANES]| {
+        let shade = || {
             P::fragment_lanes(
                 self.frame,
                 self.instance,
@@ -688,18 +762,77 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
                 inputs,
             )
         };
+        let Some(d) = self.quads.as_ref().filter(|d| d.quads.len() >= n) else {
+            return shade();
+        };
+        let quad = |k: usize| &d.quads[(first + k).min(n - 1)].varyings;
+        crate::derivatives::set_quad(
+            d.trilinear
+                .iter()
+                .flat_map(|&call| (0..LANES).map(move |k| direct_derivatives::<P>(quad(k), call))),
+        );
+        let (colors, calls) = crate::derivatives::replay_counted(shade);
+        if calls == d.trilinear.len() * LANES {
+            return colors;
+        }
+        self.shade_one_by_one(d, n, first, varyings, inputs)
+    }
+
+    /// [`shade_group`](Self::shade_group)'s fallback: the lanes one at a
+    /// time, each with its quad's derivatives.
+    #[cold]
+    #[inline(never)]
+    fn shade_one_by_one(
+        &self,
+        d: &DirectQuads<'_>,
+        n: usize,
+        first: usize,
+        varyings: &[VaryingBlock; crate::wide::LANES],
+        inputs: &[FragmentInput; crate::wide::LANES],
+    ) -> [Color<LinearRgba>; crate::wide::LANES] {
+        core::array::from_fn(|k| {
+            let quad = &d.quads[(first + k).min(n - 1)].varyings;
+            crate::derivatives::set_quad(
+                d.trilinear
+                    .iter()
+                    .map(|&call| direct_derivatives::<P>(quad, call)),
+            );
+            let v = P::Varyings::from_block(&varyings[k]);
+            replay(|| {
+                P::fragment_with_shadows(
+                    self.frame,
+                    self.instance,
+                    self.params,
+                    self.textures,
+                    self.shadow_maps,
+                    &v,
+                    &inputs[k],
+                )
+            })
+        })
+    }
+}
+
+impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
+    type Output = ();
+    #[inline(always)]
+    fn run<A: crate::cpu::Arithmetic>(mut self) {
+        use crate::wide::LANES;
+        // Out of `self`, which the groups borrow meanwhile.
+        let all = core::mem::take(&mut self.out);
+        let n = all.len().min(self.inputs.len()).min(self.varyings.len());
         let full = n / LANES * LANES;
-        let groups = self.out[..full]
+        let groups = all[..full]
             .chunks_exact_mut(LANES)
             .zip(self.varyings[..full].chunks_exact(LANES))
             .zip(self.inputs[..full].chunks_exact(LANES));
-        for ((out, varyings), inputs) in groups {
+        for (g, ((out, varyings), inputs)) in groups.enumerate() {
             // Fixed-size groups (chunks of exactly LANES, so the conversions
             // always succeed): no copies, no variable-length `memcpy`.
             let (Ok(varyings), Ok(inputs)) = (varyings.try_into(), inputs.try_into()) else {
                 continue;
             };
-            let colors = shade(varyings, inputs);
+            let colors = self.shade_group(n, g * LANES, varyings, inputs);
             for (o, c) in out.iter_mut().zip(colors) {
                 *o = c;
             }
@@ -709,8 +842,8 @@ impl<P: Program> crate::cpu::Kernel for ShadeLanes<'_, P> {
             let pick = |k: usize| (full + k).min(n - 1);
             let varyings: [VaryingBlock; LANES] = core::array::from_fn(|k| self.varyings[pick(k)]);
             let inputs: [FragmentInput; LANES] = core::array::from_fn(|k| self.inputs[pick(k)]);
-            let colors = shade(&varyings, &inputs);
-            for (o, c) in self.out[full..n].iter_mut().zip(colors) {
+            let colors = self.shade_group(n, full, &varyings, &inputs);
+            for (o, c) in all[full..n].iter_mut().zip(colors) {
                 *o = c;
             }
         }

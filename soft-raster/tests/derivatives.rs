@@ -79,6 +79,36 @@ mod direct_sample {
     }
 }
 
+/// [`direct_sample`] in eight lanes: the lanes' derivatives from their
+/// quads' varyings.
+mod direct_sample_wide {
+    use shaders::shader_ops::prelude::*;
+    use shaders::{Texture, Uv, Vertex};
+    use typed_math::{ClipPoint, Color, LinearRgba, Point2};
+
+    shaders::shader! {
+        #![wide]
+        shaders::varyings! {
+            /// Texture coordinates.
+            pub struct UvVaryings {
+                pub uv: Point2<Uv>,
+            }
+        }
+
+        /// The standard projection, so the coordinates vary in perspective.
+        #[vertex]
+        pub fn vertex(instance: &shaders::InstanceUniforms, v: Vertex) -> (ClipPoint, UvVaryings) {
+            (instance.model_to_clip.project(v.position), UvVaryings { uv: v.uv })
+        }
+
+        /// The texture at the coordinates.
+        #[fragment]
+        pub fn fragment(map: &Texture, v: UvVaryings) -> Color<LinearRgba> {
+            map.sample(v.uv)
+        }
+    }
+}
+
 /// [`direct_sample`] with the coordinates rebuilt from their components:
 /// the same values, but not a varyings field, so recorded.
 mod recorded_sample {
@@ -270,6 +300,7 @@ fn quad_neighbours_are_the_triangles_interpolation() {
 fn derivatives_from_the_varyings_are_the_recorded_ones() {
     use shaders::Program;
     assert_eq!(direct_sample::Shader::DIRECT_SAMPLES, Some(&[0usize][..]));
+    const { assert!(direct_sample_wide::Shader::WIDE && !direct_sample::Shader::WIDE) };
     assert_eq!(recorded_sample::Shader::DIRECT_SAMPLES, None);
     // A floor seen at a grazing angle: every level of detail from 0 up,
     // changing within quads, at one and four samples per pixel.
@@ -304,10 +335,14 @@ fn derivatives_from_the_varyings_are_the_recorded_ones() {
                 .unwrap()
         };
         let direct = render(Material::custom::<direct_sample::Shader>(shaders::NoParams));
+        let wide = render(Material::custom::<direct_sample_wide::Shader>(
+            shaders::NoParams,
+        ));
         let recorded = render(Material::custom::<recorded_sample::Shader>(
             shaders::NoParams,
         ));
         assert_eq!(direct, recorded, "{samples} samples");
+        assert_eq!(wide, recorded, "{samples} samples, eight lanes");
         assert!(distinct(&direct).len() > 20, "a textured floor was drawn");
     }
 }
