@@ -145,14 +145,16 @@ impl<S: AffineFrame, D: AffineFrame> MatrixOps<S, D> for Mat4<S, D> {
 /// Projecting with a `Mat4<S, ClipOf<V>>` in a shader: into the clip space
 /// of the camera whose view frame is `V` (the main camera's `Clip`, or a
 /// shadow-casting light's [`LightClip`](crate::shadow::LightClip)).
-pub trait Projection<S> {
+/// `P` is the point: a `Point3<S>`, or in a `#![wide]` module's lanes a
+/// `Wide<Point3<S>>`.
+pub trait Projection<P> {
     /// The clip-space point type of the camera.
     type Clip;
     /// The point `p` in homogeneous clip space.
-    fn project(self, p: Point3<S>) -> Self::Clip;
+    fn project(self, p: P) -> Self::Clip;
 }
 
-impl<S: AffineFrame, V> Projection<S> for Mat4<S, ClipOf<V>> {
+impl<S: AffineFrame, V> Projection<Point3<S>> for Mat4<S, ClipOf<V>> {
     type Clip = ClipPointOf<V>;
     #[inline(always)]
     fn project(self, p: Point3<S>) -> ClipPointOf<V> {

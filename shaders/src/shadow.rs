@@ -398,7 +398,7 @@ impl ShadowMaps {
 }
 
 crate::shader! {
-    #![wide(per_lane)]
+    #![wide]
     use crate::shader_ops::prelude::*;
     use crate::uniforms::{FrameUniforms, MAX_LIGHTS};
 

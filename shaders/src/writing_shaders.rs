@@ -195,17 +195,17 @@
 //! without `#![wide]`. Texture and cube-map lookups (`texture.sample(uv)`)
 //! and constructors (`Point2::new(u, v)`) run once per lane inside the
 //! wide code; batches whose textures read mip levels need each 2 × 2
-//! quad's derivatives and are shaded by the scalar stage
-//! ([`derivatives`](crate::derivatives)). Those derivatives are cheapest
-//! when every lookup is `texture.sample(v.field)`, a varyings field as it
-//! arrives, outside any branch or loop: they then come from the quad's
-//! varyings, where any other coordinate costs three more runs of the
-//! stage per quad to record ([`Program::DIRECT_SAMPLES`](crate::Program::DIRECT_SAMPLES)).
+//! quad's derivatives ([`derivatives`](crate::derivatives)). Those are
+//! cheapest when every lookup is `texture.sample(v.field)`, a varyings
+//! field as it arrives, outside any branch or loop: they then come from
+//! the quad's varyings and the batch is shaded in lanes, where any other
+//! coordinate costs three more runs of the scalar stage per quad to
+//! record, and the batch is shaded by the scalar stage
+//! ([`Program::DIRECT_SAMPLES`](crate::Program::DIRECT_SAMPLES)).
 //! Functions of modules the
 //! module calls must be wide too: name them in `#![uses(..)]` and mark
 //! those modules `#![wide]`, or `#![wide(per_lane)]`, which wraps each
-//! scalar function in a loop over the lanes (any code, at scalar speed;
-//! the shadow lookup is written so).
+//! scalar function in a loop over the lanes (any code, at scalar speed).
 //!
 //! ## Errors
 //!

@@ -133,29 +133,24 @@ fn check_lanes<P: Program>(
     textures: &[Arc<Texture>],
     blocks: &[VaryingBlock; LANES],
 ) -> Result<(), TestCaseError> {
+    check_lanes_shadowed::<P>(frame, params, textures, &ShadowMaps::NONE, blocks)
+}
+
+/// [`check_lanes`] with the frame's shadow maps.
+fn check_lanes_shadowed<P: Program>(
+    frame: &FrameUniforms,
+    params: &P::Params,
+    textures: &[Arc<Texture>],
+    maps: &ShadowMaps,
+    blocks: &[VaryingBlock; LANES],
+) -> Result<(), TestCaseError> {
     assert!(P::WIDE, "{} should be a #![wide] program", P::NAME);
     let inst = instance();
     let inputs = [input(); LANES];
-    let wide = P::fragment_lanes(
-        frame,
-        &inst,
-        params,
-        textures,
-        &ShadowMaps::NONE,
-        blocks,
-        &inputs,
-    );
+    let wide = P::fragment_lanes(frame, &inst, params, textures, maps, blocks, &inputs);
     for k in 0..LANES {
         let v = P::Varyings::from_block(&blocks[k]);
-        let scalar = P::fragment_with_shadows(
-            frame,
-            &inst,
-            params,
-            textures,
-            &ShadowMaps::NONE,
-            &v,
-            &inputs[k],
-        );
+        let scalar = P::fragment_with_shadows(frame, &inst, params, textures, maps, &v, &inputs[k]);
         prop_assert!(
             same(wide[k], scalar),
             "{} lane {k}: wide {:?}, scalar {:?}",
@@ -165,6 +160,36 @@ fn check_lanes<P: Program>(
         );
     }
     Ok(())
+}
+
+/// A 16² map of depths between 0.3 and 0.9 in a pattern, and a frame
+/// whose first light casts into it from an orthographic or a perspective
+/// light camera.
+fn shadowed(mut frame: FrameUniforms, perspective: bool) -> (FrameUniforms, ShadowMaps) {
+    let mut maps = ShadowMaps::new(16, 1).expect("maps");
+    let index: Vec<usize> = (0..256).map(|i| maps.texel_index(i % 16, i / 16)).collect();
+    let layer = maps.layer_mut(0).expect("layer");
+    for (i, t) in index.into_iter().enumerate() {
+        layer[t] = 0.3 + ((i * 37) % 61) as f32 / 100.0;
+    }
+    let view = Mat4::camera_look_at(Point3::new(1.0, 5.0, 2.0), Point3::ORIGIN, Vec3::Y)
+        .expect("a light view");
+    let proj = if perspective {
+        Mat4::camera_perspective(typed_math::degs(70.0), 1.0, 0.5, 12.0)
+    } else {
+        Mat4::camera_orthographic(-4.0, 4.0, -4.0, 4.0, 0.5, 12.0)
+    }
+    .expect("a light projection");
+    frame.shadows[0] = shaders::shadow::ShadowUniform {
+        world_to_light_clip: view.then(proj),
+        texel_world: if perspective { 0.0 } else { 0.5 },
+        texel_per_depth: if perspective { 0.09 } else { 0.0 },
+        constant_bias: 0.7,
+        slope_bias: 1.3,
+    };
+    frame.shadow_count = 1;
+    frame.lights[0].shadow = 0;
+    (frame, maps)
 }
 
 /// A 4 × 4 bilinear, repeating texture of distinct texels.
@@ -187,6 +212,20 @@ fn cube() -> Arc<Texture> {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn wide_shadow_lookups_match_the_scalar_stages(
+        lights in lights(),
+        perspective in proptest::bool::ANY,
+        vs in proptest::collection::vec(varyings(), LANES),
+    ) {
+        // The lookup in lanes (projection, bias, comparison) against the
+        // scalar one, through the lit models.
+        let blocks: [VaryingBlock; LANES] = core::array::from_fn(|k| vs[k].to_block());
+        let (frame, maps) = shadowed(frame(&lights), perspective);
+        check_lanes_shadowed::<lambert::Shader>(&frame, &NoParams, &[], &maps, &blocks)?;
+        check_lanes_shadowed::<blinn_phong::Shader>(&frame, &NoParams, &[], &maps, &blocks)?;
+    }
 
     #[test]
     fn wide_built_in_models_match_the_scalar_stages(

@@ -4,7 +4,7 @@
 use core::marker::PhantomData;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use typed_math::{Color, LinearRgb, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3};
+use typed_math::{ClipPointOf, Color, LinearRgb, LinearRgba, Normal3, Point2, Point3, Vec2, Vec3};
 
 use glam::Vec4;
 
@@ -117,6 +117,19 @@ tagged_scalar! {
     Normal3: 3, Vec3;
 }
 
+impl<V: 'static> Scalar for ClipPointOf<V> {
+    const N: usize = 4;
+    type Soa = [F32x8; 4];
+    #[inline(always)]
+    fn to_components(self) -> [f32; 4] {
+        self.to_glam().to_array()
+    }
+    #[inline(always)]
+    fn from_components(c: [f32; 4]) -> Self {
+        Self::from_glam(glam::Vec4::from_array(c))
+    }
+}
+
 impl Scalar for Color<LinearRgb> {
     const N: usize = 3;
     type Soa = [F32x8; 3];
@@ -183,6 +196,7 @@ scalar_uniform!(
     Vec3<F> [F: 'static],
     Point3<F> [F: 'static],
     Normal3<F> [F: 'static],
+    ClipPointOf<V> [V: 'static],
     Color<LinearRgb>,
     Color<LinearRgba>
 );

@@ -7,7 +7,8 @@
 //! code bit for bit).
 
 use typed_math::{
-    Color, DotOperand, LinearRgb, LinearRgba, Normal3, Point2, Point3, TangentOperand, Vec2, Vec3,
+    ClipOf, ClipPointOf, Color, DotOperand, LinearRgb, LinearRgba, Mat4, Normal3, Point2, Point3,
+    TangentOperand, Vec2, Vec3,
 };
 
 use super::lanes::{F32x8, Lanes, Scalar, Wide};
@@ -113,6 +114,7 @@ component_access! {
     Vec3: x 0 y 1 z 2;
     Point3: x 0 y 1 z 2;
     Normal3: x 0 y 1 z 2;
+    ClipPointOf: x 0 y 1 z 2 w 3;
 }
 
 macro_rules! channel_access {
@@ -274,5 +276,28 @@ impl Wide<Color<LinearRgb>> {
     pub fn with_alpha<R: Lanes<Item = f32>>(self, a: R) -> Wide<Color<LinearRgba>> {
         let [r, g, b] = *self.soa();
         Wide::from_soa([r, g, b, a.components(0)])
+    }
+}
+
+/// A point of every lane into a camera's clip space, in glam's order of
+/// operations for `Mat4 * Vec4` with `w = 1`: `((c₀·x + c₁·y) + c₂·z) + c₃`
+/// per component (the scalar `project`'s bits).
+impl<S: typed_math::AffineFrame + 'static, V: 'static>
+    crate::shader_ops::Projection<Wide<Point3<S>>> for Mat4<S, ClipOf<V>>
+{
+    type Clip = Wide<ClipPointOf<V>>;
+    #[inline(always)]
+    fn project(self, p: Wide<Point3<S>>) -> Wide<ClipPointOf<V>> {
+        let m = self.to_glam();
+        let (x, y, z) = (p.component(0), p.component(1), p.component(2));
+        let axis = |a: glam::Vec4, j: usize| F32x8::splat(a.to_array()[j]);
+        let row = |j: usize| {
+            let xy = x
+                .zip(axis(m.x_axis, j), |a, b| b * a)
+                .zip(y.zip(axis(m.y_axis, j), |a, b| b * a), |a, b| a + b);
+            let xyz = xy.zip(z.zip(axis(m.z_axis, j), |a, b| b * a), |a, b| a + b);
+            xyz.zip(axis(m.w_axis, j), |a, b| a + b)
+        };
+        Wide::from_soa([row(0), row(1), row(2), row(3)])
     }
 }
