@@ -133,6 +133,17 @@ pub(crate) fn in_tile(x: u32, y: u32) -> usize {
     ((y % TILE) * TILE + (x % TILE)) as usize
 }
 
+/// A stored sRGB RGBA8 sample in linear light.
+#[inline]
+fn srgb8_stored([r, g, b, a]: [u8; 4]) -> [f32; 4] {
+    [
+        srgb8_decode(r),
+        srgb8_decode(g),
+        srgb8_decode(b),
+        a as f32 / 255.0,
+    ]
+}
+
 /// A linear colour as the sRGB RGBA8 bytes the merge stage writes (the
 /// same encoder, so cleared and drawn pixels round alike).
 fn encode_pixel(c: Color<LinearRgba>) -> [u8; 4] {
@@ -311,26 +322,13 @@ impl Target {
     fn stored_color(&self, i: usize) -> [f32; 4] {
         if self.is_stale(i) {
             return match self.clear_value.color {
-                ClearColor::Srgb8([r, g, b, a]) => [
-                    srgb8_decode(r),
-                    srgb8_decode(g),
-                    srgb8_decode(b),
-                    a as f32 / 255.0,
-                ],
+                ClearColor::Srgb8(c) => srgb8_stored(c),
                 ClearColor::Linear(c) => c,
                 ClearColor::None => [0.0; 4],
             };
         }
         match &self.color {
-            ColorTiles::Srgb8(px) => {
-                let [r, g, b, a] = px[i];
-                [
-                    srgb8_decode(r),
-                    srgb8_decode(g),
-                    srgb8_decode(b),
-                    a as f32 / 255.0,
-                ]
-            }
+            ColorTiles::Srgb8(px) => srgb8_stored(px[i]),
             ColorTiles::Linear(px) => px[i],
             ColorTiles::None => [0.0; 4],
         }
@@ -485,6 +483,29 @@ impl Target {
                     )));
                 }
             }
+        } else if let ColorTiles::Srgb8(px) = &self.color {
+            // Several samples stored as bytes: per tile row, the resolve of
+            // each pixel into a run (a stale tile's pixels are all the
+            // clear's resolve). Per pixel through `color_at` this was a
+            // fifth of the 4× showcase frame into an image (a division per
+            // sample for the staleness test, a call per pixel).
+            let n = self.samples as usize;
+            let mut resolved = [Color::<Srgba8>::TRANSPARENT; TILE as usize];
+            for x0 in (0..width).step_by(TILE as usize) {
+                let run = (TILE.min(width - x0)) as usize;
+                let from = self.offset(x0, y);
+                if self.is_stale(from) {
+                    let p = encode_pixel(self.color_at(x0, y).expect("inside"));
+                    sink(PixelRun::Repeat(srgba(p), run));
+                    continue;
+                }
+                let samples = &px[from..from + run * n];
+                for (out, pixel) in resolved.iter_mut().zip(samples.chunks_exact(n)) {
+                    let c = crate::msaa::resolve(pixel.iter().map(|&p| srgb8_stored(p)), n);
+                    *out = srgba(encode_pixel(Color::<LinearRgba>::from_array(c)));
+                }
+                sink(PixelRun::Copy(&resolved[..run]));
+            }
         } else {
             for x in 0..width {
                 let i = self.offset(x, y);
@@ -592,4 +613,35 @@ enum PixelRun<'a> {
     Copy(&'a [Color<Srgba8>]),
     /// This pixel, this many times.
     Repeat(Color<Srgba8>, usize),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_multisample_image_is_each_pixels_resolve() {
+        // 150 × 70 at 4 samples: 3 × 2 tiles, the last column and row
+        // partial. Drawn into (distinct sample values) only the tiles that
+        // `drawn` accepts; the others stay stale and read as the clear.
+        let mut t = Target::with_samples(150, 70, ColorFormat::Rgba8Srgb, 4).unwrap();
+        t.clear(typed_math::linear_rgba(0.2, 0.4, 0.6, 0.8), 1.0);
+        let drawn = |tile: usize| tile.is_multiple_of(2);
+        for (k, mut tile) in t.tiles_mut_where(drawn).into_iter().enumerate() {
+            tile.settle();
+            if let ColorTileMut::Srgb8(px) = &mut tile.color {
+                for (i, p) in px.iter_mut().enumerate() {
+                    let v = (i * 7 + k * 13) as u8;
+                    *p = [v, v.wrapping_mul(3), 255 - v, v | 1];
+                }
+            }
+        }
+        let image = t.to_image().unwrap();
+        for y in 0..70 {
+            for x in 0..150 {
+                let want = encode_pixel(t.color_at(x, y).unwrap());
+                assert_eq!(image.pixel(x, y).unwrap().to_array(), want, "({x}, {y})");
+            }
+        }
+    }
 }

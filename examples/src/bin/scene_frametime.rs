@@ -6,10 +6,12 @@
 //!
 //! Prints `name median_ms min_ms` per scene. `FRAMETIME_THREADS=n`
 //! renders on a pool of its own with that many pinned workers; by default
-//! on rayon's global pool.
+//! on rayon's global pool. `FRAMETIME_IMAGE=1` renders into a kept image
+//! (`render_into`, the resolve included, as the peers benchmark does).
 
 use std::time::Instant;
 
+use shaders::Backend;
 use soft_raster::SoftBackend;
 
 fn main() {
@@ -36,11 +38,21 @@ fn main() {
             Some(n) => SoftBackend::with_threads(n).expect("a thread pool"),
             None => SoftBackend::new(),
         };
-        backend.render_to_target(&scene).expect("render");
+        let mut image = std::env::var_os("FRAMETIME_IMAGE").map(|_| {
+            shaders::Image::new(1, 1, typed_math::Color::<typed_math::Srgba8>::TRANSPARENT)
+                .expect("an image")
+        });
+        let mut frame = |backend: &mut SoftBackend| match image.as_mut() {
+            Some(image) => backend.render_into(&scene, image).expect("render"),
+            None => {
+                std::hint::black_box(backend.render_to_target(&scene).expect("render"));
+            }
+        };
+        frame(&mut backend);
         let mut times: Vec<f64> = (0..frames)
             .map(|_| {
                 let start = Instant::now();
-                std::hint::black_box(backend.render_to_target(&scene).expect("render"));
+                frame(&mut backend);
                 start.elapsed().as_secs_f64() * 1e3
             })
             .collect();
