@@ -297,6 +297,27 @@ mod tests {
         }
     }
 
+    /// Eighths from −512 to 512 and their neighbouring floats (ties and
+    /// integers among them), then halves around each of `bases` and their
+    /// negations (where f32 stops having fractions).
+    fn near_steps(bases: &[f32]) -> impl Iterator<Item = f32> + '_ {
+        let eighths = (-4096..=4096).flat_map(|i| {
+            let x = i as f32 / 8.0;
+            [
+                x,
+                f32::from_bits(x.to_bits() + 1),
+                f32::from_bits(x.to_bits().wrapping_sub(1)),
+            ]
+        });
+        let around = bases.iter().flat_map(|&base| {
+            (-8..=8).flat_map(move |d| {
+                let x = base + d as f32 * 0.5;
+                [x, -x]
+            })
+        });
+        eighths.chain(around)
+    }
+
     #[test]
     fn rounding_is_ties_to_even() {
         let check = |x: f32| {
@@ -306,19 +327,7 @@ mod tests {
                 "at {x:e}"
             )
         };
-        for i in -4096..=4096 {
-            let x = i as f32 / 8.0;
-            check(x);
-            check(f32::from_bits(x.to_bits() + 1));
-            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
-        }
-        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0, 268_435_456.0] {
-            for d in -8..=8 {
-                let x = base + d as f32 * 0.5;
-                check(x);
-                check(-x);
-            }
-        }
+        near_steps(&[4_194_304.0, 8_388_608.0, 16_777_216.0, 268_435_456.0]).for_each(check);
         for x in floats(0x1234_5678, 100_000) {
             if x.is_finite() && x.abs() < 1e18 {
                 check(x);
@@ -341,19 +350,7 @@ mod tests {
                 "at {x:e}: {got:?} vs {expected:?}"
             );
         };
-        for i in -4096..=4096 {
-            let x = i as f32 / 8.0;
-            check(x);
-            check(f32::from_bits(x.to_bits() + 1));
-            check(f32::from_bits(x.to_bits().wrapping_sub(1)));
-        }
-        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0, 9.3e18, 1e30] {
-            for d in -8..=8 {
-                let x = base + d as f32 * 0.5;
-                check(x);
-                check(-x);
-            }
-        }
+        near_steps(&[4_194_304.0, 8_388_608.0, 16_777_216.0, 9.3e18, 1e30]).for_each(check);
         for x in floats(0x9e37_79b9, 100_000) {
             if !x.is_nan() {
                 check(x);
