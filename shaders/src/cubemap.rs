@@ -214,6 +214,15 @@ impl CubeTexture {
         let (x0, fx) = split(u);
         let (y0, fy) = split(v);
         let (x1, y1) = (x0.saturating_add(1), y0.saturating_add(1));
+        if x0 >= 0 && y0 >= 0 && x1 < n && y1 < n {
+            // All four texels on this face (all but the texels along its
+            // edges): read directly, the same values `texel` returns.
+            let f = &self.linear[face];
+            let at = |x: i64, y: i64| f[(y * n + x) as usize];
+            let top = at(x0, y0).lerp(at(x1, y0), fx);
+            let bottom = at(x0, y1).lerp(at(x1, y1), fx);
+            return Color::<LinearRgba>::from_glam(top.lerp(bottom, fy));
+        }
         let off = |c: i64| c < 0 || c >= n;
         let texel = |x: i64, y: i64| self.texel(face, x, y);
         let (c00, c01, c10, c11) = (texel(x0, y0), texel(x1, y0), texel(x0, y1), texel(x1, y1));
