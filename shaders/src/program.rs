@@ -562,10 +562,9 @@ impl<P: Program> DynProgram for Erased<P> {
             return;
         }
         let params = read_params::<P>(params);
-        if let Some(slots) = P::DIRECT_SAMPLES {
-            if P::WIDE
-                && let Some((calls, count)) = trilinear_calls(slots, textures)
-            {
+        if let Some((calls, count)) = P::DIRECT_SAMPLES.and_then(|s| trilinear_calls(s, textures)) {
+            let trilinear = &calls[..count];
+            if P::WIDE {
                 crate::cpu::run_wide(ShadeLanes::<P> {
                     frame,
                     instance,
@@ -575,26 +574,22 @@ impl<P: Program> DynProgram for Erased<P> {
                     inputs,
                     varyings,
                     out: &mut *out,
-                    quads: Some(DirectQuads {
-                        quads,
-                        trilinear: &calls[..count],
-                    }),
+                    quads: Some(DirectQuads { quads, trilinear }),
                 });
-                tone_map_batch(frame, out);
-                return;
+            } else {
+                shade_direct_quads::<P>(
+                    frame,
+                    instance,
+                    &params,
+                    textures,
+                    shadow_maps,
+                    trilinear,
+                    inputs,
+                    varyings,
+                    quads,
+                    out,
+                );
             }
-            shade_direct_quads::<P>(
-                frame,
-                instance,
-                &params,
-                textures,
-                shadow_maps,
-                slots,
-                inputs,
-                varyings,
-                quads,
-                out,
-            );
             tone_map_batch(frame, out);
             return;
         }
@@ -632,10 +627,11 @@ impl<P: Program> DynProgram for Erased<P> {
     }
 }
 
-/// [`DynProgram::shade_fragments_quads`] of a program whose lookups are
-/// [`DIRECT_SAMPLES`](Program::DIRECT_SAMPLES): each quad's derivatives
-/// from its varyings, then the fragments replayed with them (consecutive
-/// fragments of one quad share them, as recorded ones).
+/// [`DynProgram::shade_fragments_quads`] of a scalar program whose lookups
+/// are [`DIRECT_SAMPLES`](Program::DIRECT_SAMPLES), `trilinear` the calls
+/// among them that take derivatives ([`trilinear_calls`]): each quad's
+/// derivatives from its varyings, then the fragments replayed with them
+/// (consecutive fragments of one quad share them, as recorded ones).
 #[allow(clippy::too_many_arguments)]
 fn shade_direct_quads<P: Program>(
     frame: &FrameUniforms,
@@ -643,7 +639,7 @@ fn shade_direct_quads<P: Program>(
     params: &P::Params,
     textures: &[Arc<Texture>],
     shadow_maps: &ShadowMaps,
-    slots: &[usize],
+    trilinear: &[usize],
     inputs: &[FragmentInput],
     varyings: &[VaryingBlock],
     quads: &[QuadNeighbours<VaryingBlock>],
@@ -653,14 +649,10 @@ fn shade_direct_quads<P: Program>(
     for (((o, input), v), quad) in out.iter_mut().zip(inputs).zip(varyings).zip(quads) {
         let key = quad_of(input.position);
         if current != Some(key) {
-            // Only trilinear lookups take derivatives (as when recorded).
-            let trilinear = slots.iter().enumerate().filter(|(_, slot)| {
-                textures
-                    .get(**slot)
-                    .is_some_and(|t| t.filter() == crate::FilterMode::Trilinear)
-            });
             crate::derivatives::set_quad(
-                trilinear.map(|(call, _)| direct_derivatives::<P>(&quad.varyings, call)),
+                trilinear
+                    .iter()
+                    .map(|&call| direct_derivatives::<P>(&quad.varyings, call)),
             );
             current = Some(key);
         }
@@ -698,8 +690,8 @@ struct DirectQuads<'a> {
 }
 
 /// The calls of `P::DIRECT_SAMPLES` (`slots`) whose texture is trilinear,
-/// the only ones that ask for derivatives (as when recorded), at most
-/// [`MAX_DIRECT_CALLS`] (more go the recorded way).
+/// the only ones that ask for derivatives (as when recorded); `None` past
+/// [`MAX_DIRECT_CALLS`] of them (such a stage is recorded instead).
 fn trilinear_calls(
     slots: &[usize],
     textures: &[Arc<Texture>],
@@ -718,7 +710,8 @@ fn trilinear_calls(
     Some((calls, n))
 }
 
-/// The most trilinear lookups per fragment the eight-lane replay takes.
+/// The most trilinear lookups per fragment whose derivatives are taken
+/// from the varyings.
 const MAX_DIRECT_CALLS: usize = 8;
 
 /// The derivatives of lookup `call` of `P::DIRECT_SAMPLES` across `quad`:

@@ -15,7 +15,7 @@ use shaders::Backend;
 use soft_raster::SoftBackend;
 
 fn main() {
-    let mut args = std::env::args().skip(1).peekable();
+    let mut args = std::env::args().skip(1);
     let frames: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(15);
     let size: examples::cli::Size =
         args.next()

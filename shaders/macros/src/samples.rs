@@ -160,20 +160,19 @@ impl<'ast> Visit<'ast> for Finder<'_> {
         syn::visit::visit_pat_ident(self, p);
     }
     fn visit_macro(&mut self, m: &'ast syn::Macro) {
-        let names = |tokens: proc_macro2::TokenStream, textures: &[String]| {
-            fn any(tokens: proc_macro2::TokenStream, textures: &[String]) -> bool {
-                tokens.into_iter().any(|t| match t {
-                    proc_macro2::TokenTree::Ident(i) => textures.contains(&i.to_string()),
-                    proc_macro2::TokenTree::Group(g) => any(g.stream(), textures),
-                    _ => false,
-                })
-            }
-            any(tokens, textures)
-        };
-        if names(m.tokens.clone(), self.textures) {
+        if names_any(m.tokens.clone(), self.textures) {
             self.ok = false;
         }
     }
+}
+
+/// Whether `tokens` name any of `names` (a macro's tokens are not parsed).
+fn names_any(tokens: proc_macro2::TokenStream, names: &[String]) -> bool {
+    tokens.into_iter().any(|t| match t {
+        proc_macro2::TokenTree::Ident(i) => names.contains(&i.to_string()),
+        proc_macro2::TokenTree::Group(g) => names_any(g.stream(), names),
+        _ => false,
+    })
 }
 
 #[cfg(test)]
